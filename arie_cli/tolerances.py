@@ -42,6 +42,10 @@ SIM_TIME_STEP_S = 1e-3               # fixed time step
 SIM_SOLVER_ITERATIONS = 50           # 200 for final figures
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)
+# Bullet keeps a cached contact point until it drifts this far (world units); its default, 0.02,
+# is 0.02 mm here -- a peg's end-face edge once caught on the rim kept a stale point 0.08 mm
+# away that held 20 N (measured: 6 of 20 'jams' of an 11.94/12.00 pair, all gone at 0.002)
+SIM_CONTACT_BREAKING_THRESHOLD_MM = 0.002
 SIM_PEG_DENSITY_KG_MM3 = 7.85e-6     # steel
 SIM_GRIP_TORQUE_CAP_NMM = 2000.0     # moment at which the peg slips in the grip, N mm
 SIM_GRIP_STIFFNESS_NMM_RAD = 1e4     # rotational compliance of the grip (RCC-like), N mm/rad

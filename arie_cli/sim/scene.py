@@ -256,7 +256,9 @@ class Scene:
         p, s, cid = self.p, self.settings, self.cid
         p.setGravity(0, 0, -GRAVITY_MM_S2, physicsClientId=cid)
         p.setPhysicsEngineParameter(fixedTimeStep=s.time_step_s, numSolverIterations=s.solver_iterations,
-                                    numSubSteps=0, deterministicOverlappingPairs=1, physicsClientId=cid)
+                                    numSubSteps=0, deterministicOverlappingPairs=1,
+                                    contactBreakingThreshold=s.contact_breaking_threshold_mm,
+                                    physicsClientId=cid)
         if s.solver == "lcp_pgs":
             p.setPhysicsEngineParameter(constraintSolverType=p.CONSTRAINT_SOLVER_LCP_PGS,
                                         globalCFM=s.global_cfm, physicsClientId=cid)
