@@ -42,10 +42,13 @@ SIM_TIME_STEP_S = 1e-3               # fixed time step
 SIM_SOLVER_ITERATIONS = 50           # 200 for final figures
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)
-# Bullet keeps a cached contact point until it drifts this far (world units); its default, 0.02,
-# is 0.02 mm here -- a peg's end-face edge once caught on the rim kept a stale point 0.08 mm
-# away that held 20 N (measured: 6 of 20 'jams' of an 11.94/12.00 pair, all gone at 0.002)
-SIM_CONTACT_BREAKING_THRESHOLD_MM = 0.002
+# Bullet's contact breaking threshold (setPhysicsEngineParameter). Bullet multiplies it by each
+# shape's bounding radius (about 20 mm for a 40 mm peg), keeps manifold points closer than that
+# and drops cached ones that drift further. Its default, 0.02, kept points 0.4 mm out: a stale
+# point 0.08 mm off its witness held a whole 20 N push (6 of 20 'jams' of an 11.94/12.00 pair,
+# all gone below 0.002). At 0.0002 (a few um) no more than the touching points are kept and a
+# step costs half (measured 0.53 -> 0.29 ms with 92 bore pieces); closed-form checks unchanged.
+SIM_CONTACT_BREAKING_THRESHOLD = 0.0002
 SIM_PEG_DENSITY_KG_MM3 = 7.85e-6     # steel
 SIM_GRIP_TORQUE_CAP_NMM = 2000.0     # moment at which the peg slips in the grip, N mm
 SIM_GRIP_STIFFNESS_NMM_RAD = 1e4     # rotational compliance of the grip (RCC-like), N mm/rad
@@ -137,6 +140,7 @@ SIM_WRIST_INERTIA_KG_MM2 = 1e4       # rotary inertia of the robot wrist (lets i
 SIM_SOLVER = "pgs"                   # Bullet's iterative solver (its MLCP Dantzig sticks: friction >> mu N)
 SIM_GLOBAL_CFM = 1e-6                # regularisation of the MLCP solvers (solver='dantzig'/'lcp_pgs')
 SIM_SAGITTA_FRACTION = 0.12          # scene bore polygons: sagitta <= this x radial clearance
+                                     # (centred on the circle: radius within +-0.06 c)
 SIM_SEGMENTS_MAX = 256               # (resolution costs time: every piece is a contact candidate)
 SIM_TRIAL_PENETRATION_FRACTION = 1.0  # a trial sinking deeper than the radial clearance x this is invalid
 SIM_ENTERED_DEPTH_MM = 0.05         # O_p this far below the mouth: the peg has entered the hole

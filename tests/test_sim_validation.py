@@ -55,6 +55,21 @@ def test_rigid_tilt_stops_at_whitney_depth(theta_deg):
     assert st.force_mag_n > 0.5 and w.push_n == pytest.approx(2.0)   # pushing at the cap
 
 
+def test_rigid_tilt_at_the_trial_settings():
+    """The settings trials run at (the scene's own bore resolution, 50 iterations) also stop
+    the rigid 1 deg tilt at Whitney's depth within 0.1 mm, with penetration under 2 um."""
+    pair = round_pair(D_PEG, D_HOLE, depth=20.0)
+    s = SimSettings(friction=0.3).rigid()
+    th = math.radians(1.0)
+    depth = (D_HOLE - D_PEG * math.cos(th)) / math.tan(th)
+    with _scene(pair, s) as sc:
+        w = Wrist(sc)
+        w.reset((0.0, 0.0, -0.5 * depth + D_PEG / 2 * math.sin(th)), (1.0, 0.0, 0.0))
+        st, worst = _push(sc, w, 1000, speed=5.0, cap=2.0)
+    assert -st.lowest_z_mm == pytest.approx(depth, abs=0.1)
+    assert max(worst, st.penetration_mm) < 0.002
+
+
 def test_aligned_peg_inserts():
     pair = round_pair(D_PEG, D_HOLE, depth=20.0)
     s = SimSettings(friction=0.3).rigid()

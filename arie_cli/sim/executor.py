@@ -114,7 +114,7 @@ class Executor:
         self.error = error
         self.record = record
         pair = strategy.pair
-        self.scene = scene or Scene(hole_pieces(pair.hole, pair.clearance_mm, settings.segments),
+        self.scene = scene or Scene(_cached_hole_pieces(pair.hole, pair.clearance_mm, settings.segments),
                                     peg_geometry(pair.peg, settings), settings)
         self.wrist = Wrist(self.scene)
         self.p = self.scene.p
@@ -387,6 +387,22 @@ def _mouth_radius(hole) -> float:
 
 def _off_mouth(st, mouth_r: float) -> bool:
     return math.hypot(st.op_mm[0], st.op_mm[1]) > mouth_r
+
+
+_PIECES: dict[str, list] = {}
+
+
+def _cached_hole_pieces(hole, clearance_mm, segments) -> list[np.ndarray]:
+    """hole_pieces, computed once per process for a hole (a Monte Carlo worker runs many trials
+    of one hole; the decomposition took 0.5 s of each)."""
+    import json
+
+    key = json.dumps([hole.to_dict(), clearance_mm, segments], sort_keys=True, default=str)
+    if key not in _PIECES:
+        if len(_PIECES) >= 4:
+            _PIECES.clear()
+        _PIECES[key] = hole_pieces(hole, clearance_mm, segments)
+    return _PIECES[key]
 
 
 def run_trial(strategy: ir.Strategy, settings: SimSettings | None = None,

@@ -126,7 +126,8 @@ def peg_geometry(peg: PegFeatures, settings: SimSettings, *, segments: int | Non
 
 def scene_segments(hole: HoleFeatures, clearance_mm: float | None) -> int:
     """Bore polygon resolution for the scene: sagitta <= SIM_SAGITTA_FRACTION x the radial
-    clearance, a multiple of 4 (vertices on +-X and +-Y), within [SIM_SEGMENTS_MIN, MAX]."""
+    clearance (the scene's polygon is centred on the circle, so its radius errs by half that
+    either way), a multiple of 4 (vertices on +-X and +-Y), within [SIM_SEGMENTS_MIN, MAX]."""
     radii = [l.section.radius_mm for l in hole.layers if l.section.kind == "round"]
     if not radii:
         return tol.SIM_SEGMENTS_MIN
@@ -138,14 +139,34 @@ def scene_segments(hole: HoleFeatures, clearance_mm: float | None) -> int:
     return n + (-n) % 4
 
 
+_CENTRED = True
+
+
 def hole_pieces(hole: HoleFeatures, clearance_mm: float | None = None,
                 segments: int | None = None) -> list[np.ndarray]:
     """The hole part's exact convex pieces (hole frame, mm) from the shared decomposition
-    (:func:`arie_cli.cspace.pieces.hole_convex_pieces`) at the scene's resolution."""
+    (:func:`arie_cli.cspace.pieces.hole_convex_pieces`) at the scene's resolution.
+
+    The cspace polygons are inscribed (vertices on the circle, flats a sagitta inside). The
+    scene's peg is an exact cylinder, so the scene centres the bore polygon on the true circle
+    instead: vertices at 2 R / (1 + cos(pi/n)), flats as far inside R as vertices are outside.
+    The bore's radius is then wrong by at most half a sagitta either way, which halves the
+    segments (and the per-step cost) needed for a given accuracy."""
+    from dataclasses import replace
+
     from arie_cli.cspace.pieces import hole_convex_pieces
 
     n = segments if segments is not None else scene_segments(hole, clearance_mm)
-    return hole_convex_pieces(hole, segments=n, clearance_mm=clearance_mm)
+    scale = 2.0 / (1.0 + math.cos(math.pi / n)) if _CENTRED else 1.0
+
+    def centred(section):
+        if section.kind != "round":
+            return section
+        return replace(section, diameter_mm=float(section.diameter_mm) * scale)
+
+    layers = tuple(replace(l, section=centred(l.section)) for l in hole.layers)
+    sim_hole = replace(hole, section=centred(hole.section), layers=layers)
+    return hole_convex_pieces(sim_hole, segments=n, clearance_mm=clearance_mm)
 
 
 def _link(name: str, mass: float, inertia: tuple[float, float, float], com_z: float = 0.0,
@@ -257,7 +278,7 @@ class Scene:
         p.setGravity(0, 0, -GRAVITY_MM_S2, physicsClientId=cid)
         p.setPhysicsEngineParameter(fixedTimeStep=s.time_step_s, numSolverIterations=s.solver_iterations,
                                     numSubSteps=0, deterministicOverlappingPairs=1,
-                                    contactBreakingThreshold=s.contact_breaking_threshold_mm,
+                                    contactBreakingThreshold=s.contact_breaking_threshold,
                                     physicsClientId=cid)
         if s.solver == "lcp_pgs":
             p.setPhysicsEngineParameter(constraintSolverType=p.CONSTRAINT_SOLVER_LCP_PGS,

@@ -29,7 +29,7 @@ class SimSettings:
     collision_margin_mm: float = tol.SIM_COLLISION_MARGIN_MM
     contact_stiffness: float = tol.SIM_CONTACT_STIFFNESS
     contact_damping: float = 2.0 * math.sqrt(tol.SIM_CONTACT_STIFFNESS * 0.02)
-    contact_breaking_threshold_mm: float = tol.SIM_CONTACT_BREAKING_THRESHOLD_MM
+    contact_breaking_threshold: float = tol.SIM_CONTACT_BREAKING_THRESHOLD   # x each shape's size (Bullet)
     friction: float = tol.DEFAULT_FRICTION
     peg_density_kg_mm3: float = tol.SIM_PEG_DENSITY_KG_MM3
     # Grip: the peg pivots in the gripper about the grip point like a torsional spring of this
