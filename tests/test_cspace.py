@@ -11,17 +11,7 @@ from arie_cli.cspace.region import test_region as region_test
 from arie_cli.cspace.testing import round_pair
 from arie_cli.cspace.tilt import min_tilt_deg
 from arie_cli.cspace.testing import round_section
-
-
-def closed_form(r, big_r, tilt_deg):
-    """arie.md: three-point contact of a round peg r tilted about X_h over a round hole R."""
-    th = math.radians(tilt_deg)
-    c, s = math.cos(th), math.sin(th)
-    y0 = r / c - big_r
-    a, b, cc = 1 / c ** 2 - 1, 2 * y0 / c, r * r + y0 * y0 - big_r * big_r
-    v = (-b + math.sqrt(b * b - 4 * a * cc)) / (2 * a)
-    z0 = -v * s
-    return z0, y0 - z0 * math.tan(th)
+from arie_cli.cspace.testing import three_point_closed_form as closed_form
 
 
 @pytest.mark.parametrize("d_peg,d_hole,tilt", [(9.75, 9.80, 8.0), (9.75, 9.80, 10.0),

@@ -8,7 +8,7 @@ import pytest
 from arie_cli.cspace import Orientation, Scene, analyze_region, plot
 from arie_cli.cspace.region import test_region as region_test
 from arie_cli.cspace.tilt import choose_tilt
-from arie_cli.cspace.testing import round_pair, stepped_pair
+from arie_cli.cspace.testing import round_pair, stepped_pair, three_point_closed_form as closed_form
 from arie_cli.errors import GeometryError, InputError, OutputError
 
 KEYS = {"tilt_deg", "min_tilt_deg", "tilt_reason", "friction", "arie", "rotate_back"}
@@ -62,9 +62,43 @@ def test_rotate_back_schedule(crank0):
     assert rb.stable_points_mm[0] == crank0.arie[0].stable_point_mm
 
 
-def test_stepped_shaft_one_arie_per_stage_in_order():
+def test_stepped_shaft_single_tilt_puts_the_shoulder_in_a_three_point_contact():
+    """One tilt for the whole peg: the 17 mm end hangs in the 24 mm bore and the 23.4 mm
+    layer's shoulder (6 mm up the axis from O_p) sits where arie.md's closed form puts a lone
+    23.4 mm peg over the 24 mm hole at that tilt."""
+    pair = stepped_pair([17.0, 23.4], [6.0, 14.0], 24.0, depth=30.0)
+    for mu in (0.0, 0.1):
+        res = analyze_region(pair, friction=mu)
+        stages = res.stage_entries()
+        assert [e.stage for e in stages] == [1] and res.exists
+        assert "one tilt for the whole stepped peg" in res.tilt_reason
+        e = stages[0]
+        assert e.tilt_deg > math.degrees(math.acos(11.7 / 12.0))
+        th = math.radians(e.tilt_deg)
+        z0, y0 = closed_form(11.7, 12.0, e.tilt_deg)
+        x, y, z = e.stable_point_mm
+        # the shoulder's centre is O_p + 6 mm along the axis, (0, -sin, cos) for a tilt about X_h
+        sy, sz = y - 6.0 * math.sin(th), z + 6.0 * math.cos(th)
+        assert abs(sz - z0) < 1e-5 and abs(sy - y0) < 1e-5 and abs(x) < 1e-5
+        rb = res.rotate_back
+        assert rb.steps > 0 and rb.inserted_at_deg is not None
+        zs = [p[2] for p in rb.stable_points_mm]
+        assert all(b < a for a, b in zip(zs, zs[1:]))      # each step goes deeper
+
+
+def test_stepped_shaft_single_tilt_with_layers_against_the_walls():
+    """Three layers at one tilt: the stable point holds the peg at the mouth with its lower
+    layers against the bore walls (no closed form); it is strict and one stage does it all."""
     pair = stepped_pair([17.0, 20.6, 23.4], [9.0, 9.0, 14.0], 24.0, depth=40.0)
     res = analyze_region(pair, friction=0.0)
+    assert [e.stage for e in res.stage_entries()] == [2] and res.exists
+    assert "other parts against the bore walls" in res.stage_entries()[0].reason
+    assert res.rotate_back.inserted_at_deg is not None
+
+
+def test_stepped_shaft_one_arie_per_stage_in_order():
+    pair = stepped_pair([17.0, 20.6, 23.4], [9.0, 9.0, 14.0], 24.0, depth=40.0)
+    res = analyze_region(pair, friction=0.0, stepped="per_layer")
     stages = res.stage_entries()
     assert [e.stage for e in stages] == [0, 1, 2]
     assert all(e.exists for e in stages)

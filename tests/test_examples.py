@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 EXAMPLES = {
     "crankshaft.py": ("CRANK", "round", 1),
-    "input_shaft.py": ("INSHAFT", "stepped", 3),
+    "input_shaft.py": ("INSHAFT", "stepped", 1),
     "square_peg.py": ("SQUARE", "convex_polygon", 1),
 }
 

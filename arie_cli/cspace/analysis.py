@@ -169,14 +169,65 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
                    friction: float = DEFAULT_FRICTION,
                    uncertainty_deg: float = DEFAULT_UNCERTAINTY_DEG,
                    uncertainty_mm: float = DEFAULT_UNCERTAINTY_MM,
+                   stepped: str = "single",
                    progress: Callable[[str], None] | None = None) -> CSpaceResult:
-    """Algorithm 1 on ``pair`` (see module doc). Raises GeometryError / InputError."""
+    """Algorithm 1 on ``pair`` (see module doc). Raises GeometryError / InputError.
+
+    ``stepped``: for a peg with several layers entering the bore, "single" tries one tilt for
+    the whole peg first (the paper's plan) and falls back to a stage per layer; "per_layer"
+    goes straight to a stage (and tilt) per layer."""
     _validate(tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm)
+    if stepped not in ("single", "per_layer"):
+        raise InputError(f"stepped must be 'single' or 'per_layer', not {stepped!r}")
     say = progress or (lambda msg: None)
     hole = HoleModel.from_features(pair.hole)
     bore = pair.hole.layers[0].section if pair.hole.layers else pair.hole.section
     stages = _stages(pair)
     polygon = pair.peg.layers[0].section.kind != "round" or bore.kind != "round"
+    entries: list[RegionEntry] = []
+    chosen: list[tuple[RegionEntry, Scene]] = []
+    min_tilt0 = reason0 = tilt0 = None
+    if len(stages) > 1 and stepped == "single":
+        # A stepped shaft: first the paper's plan, ONE tilt for the whole peg. At the tilt the
+        # widest entering layer needs, the narrower layers below it hang in the bore and that
+        # layer's shoulder meets the rim in a three-point contact; the rotate-back then carries
+        # the peg through the intermediate contacts. Only if that region is no ARIE does every
+        # layer get a stage (and a tilt) of its own.
+        e1, c1, m1, r1, t1 = _chain(pair, hole, bore, [stages[-1]], tilt_deg, tilt_axis, friction,
+                                    uncertainty_deg, polygon, say, single=True)
+        entries += e1
+        if c1:
+            chosen, min_tilt0, reason0, tilt0 = c1, m1, r1, t1
+            stages = [stages[-1]]
+    if not chosen:
+        e2, chosen, min_tilt0, reason0, tilt0 = _chain(pair, hole, bore, stages, tilt_deg, tilt_axis,
+                                                       friction, uncertainty_deg, polygon, say)
+        entries += e2
+    yaw_curve = None
+    if bore.kind != "round" and chosen:
+        say("(theta_z, z): depth against yaw")
+        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair)
+        entries.append(e2)
+    if chosen:
+        say("rotate-back schedule")
+        last = chosen[-1]
+        rb = _rotate_back(hole, PegModel.from_features(pair.peg),
+                          chosen[0][0], last[0], friction, pair, stages[-1])
+    else:
+        rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
+    return CSpaceResult(tilt_deg=float(tilt0), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
+                        yaw_deg=float(chosen[0][0].yaw_deg) if chosen else 0.0,
+                        min_tilt_deg=float(min_tilt0), tilt_reason=reason0,
+                        friction=float(friction), uncertainty_deg=float(uncertainty_deg),
+                        uncertainty_mm=float(uncertainty_mm), arie=tuple(entries),
+                        rotate_back=rb, yaw_curve=yaw_curve)
+
+
+def _chain(pair, hole, bore, stages, tilt_deg, tilt_axis, friction, uncertainty_deg, polygon, say,
+           single: bool = False):
+    """The stages' regions in order, each at its own tilt; stops at the first stage without an
+    ARIE. Returns (entries tried, [(entry, scene)] found, min tilt, tilt reason, tilt) of the
+    first stage; ``single``: one stage standing for the whole stepped peg."""
     entries: list[RegionEntry] = []
     chosen: list[tuple[RegionEntry, Scene]] = []
     min_tilt0 = reason0 = tilt0 = None
@@ -187,6 +238,9 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
             t, why = float(tilt_deg), "forced by --tilt"
         else:
             t, why = choose_tilt(mt, friction, uncertainty_deg)
+            if single:
+                why += (f"; one tilt for the whole stepped peg (layer {stage + 1}'s shoulder on the "
+                        "rim, the layers below it in the bore)")
         if stage == stages[0]:
             min_tilt0, reason0, tilt0 = mt, why, t
         peg = PegModel.from_features(pair.peg)   # the whole peg: upper layers follow the lower
@@ -212,25 +266,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
             reason0 = (f"{why}; raised to {found[0].tilt_deg:.2f} deg by Algorithm 1 because "
                        f"the region at {t:.2f} deg is not an ARIE")
             tilt0 = found[0].tilt_deg
-    yaw_curve = None
-    if bore.kind != "round" and chosen:
-        say("(theta_z, z): depth against yaw")
-        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair)
-        entries.append(e2)
-    if chosen:
-        say("rotate-back schedule")
-        last = chosen[-1]
-        rb = _rotate_back(hole, PegModel.from_features(pair.peg),
-                          chosen[0][0], last[0], friction, pair, stages[-1])
-    else:
-        rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
-    return CSpaceResult(tilt_deg=float(tilt0), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
-                        yaw_deg=float(chosen[0][0].yaw_deg) if chosen else 0.0,
-                        min_tilt_deg=float(min_tilt0), tilt_reason=reason0,
-                        friction=float(friction), uncertainty_deg=float(uncertainty_deg),
-                        uncertainty_mm=float(uncertainty_mm), arie=tuple(entries),
-                        rotate_back=rb, yaw_curve=yaw_curve)
-
+    return entries, chosen, min_tilt0, reason0, tilt0
 
 def _round_pair(pair: PairFeatures) -> bool:
     secs = [l.section for l in pair.peg.layers] + [l.section for l in pair.hole.layers]

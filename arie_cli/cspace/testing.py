@@ -8,6 +8,8 @@ All dimensions in mm, identity ``to_frame`` (the input frame is the part frame).
 * ``stepped_pair(diameters, lengths, d_hole, depth=60.0)`` -- a stepped shaft (layers from the
   insertion end upward) into one round bore.
 * ``make_pair(peg_layers, hole_layers, ...)`` -- the general builder behind them.
+* ``three_point_closed_form(r, R, tilt_deg)`` -- arie.md's closed form of the round peg's
+  three-point contact: (z0, y0) of O_p.
 
 ``chamfer`` is ``(width_mm, depth_mm)`` of the mouth chamfer.
 """
@@ -96,3 +98,15 @@ def stepped_pair(diameters: list[float], lengths: list[float], d_hole: float,
                  chamfer: tuple[float, float] | None = None) -> PairFeatures:
     return make_pair([round_section(d) for d in diameters], list(lengths),
                      [round_section(d_hole)], [depth], through=through, chamfer=chamfer)
+
+
+def three_point_closed_form(r: float, big_r: float, tilt_deg: float) -> tuple[float, float]:
+    """arie.md: three-point contact of a round peg r tilted about X_h over a round hole R:
+    (z0, y0) of the end face's centre, mm."""
+    th = math.radians(tilt_deg)
+    c, s = math.cos(th), math.sin(th)
+    y0 = r / c - big_r
+    a, b, cc = 1 / c ** 2 - 1, 2 * y0 / c, r * r + y0 * y0 - big_r * big_r
+    v = (-b + math.sqrt(b * b - 4 * a * cc)) / (2 * a)
+    z0 = -v * s
+    return z0, y0 - z0 * math.tan(th)

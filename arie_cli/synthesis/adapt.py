@@ -109,7 +109,7 @@ def plan_from_cspace(pair: PairFeatures, result, friction: float) -> Plan:
     first_contact = (-float(lo[2]) if lo is not None else
                      pair.peg.layers[0].section.radius_mm * math.sin(math.radians(first.tilt_deg))) + 1e-3
     capture = float(first.capture_radius_mm) if first.capture_radius_mm is not None else pair.hole.section.radius_mm
-    case = "stepped" if len(stages) > 1 else ("convex_polygon" if polygon else "round")
+    case = "stepped" if len(stages) > 1 or entries[-1].stage > 0 else ("convex_polygon" if polygon else "round")
     if not pair.convex:
         case = "nonconvex_subspace"
     return Plan(case=case, convex=pair.convex, tilt_axis=axis, tilt_deg=float(first.tilt_deg), friction=friction,
