@@ -12,7 +12,8 @@ import pytest
 
 from arie_cli.cspace.testing import round_pair
 from arie_cli.sim.baseline import intuitive_strategy, required_depth
-from arie_cli.sim.executor import InitialError, TrialResult, run_trial
+from arie_cli import ir
+from arie_cli.sim.executor import Executor, InitialError, TrialResult, run_trial
 from arie_cli.sim.montecarlo import FAILURE_MODES, draw_error, summarize, wilson_interval
 from arie_cli.sim.settings import SimSettings
 from arie_cli.synthesis import strategy_for
@@ -62,6 +63,33 @@ def test_summary_counts_modes_and_median_of_successes():
 def _short_pair(chamfer=None):
     # a generous pair in a short bore keeps each trial to a second or two
     return round_pair(9.6, 9.8, depth=4.0, peg_length=20.0, chamfer=chamfer)
+
+
+def test_rotation_turns_about_the_tcp_and_lasts_as_long_as_the_move():
+    """A rotate-back step turns the peg about O_p (the program's TCP), not about the grip point
+    40 mm up: in free space, 10 deg back to 0 leaves O_p within 10 um laterally (a turn about
+    the grip would swing it 40 sin 10 deg = 6.9 mm). A pose 3 mm lower makes the move last
+    3 mm / 2 mm/s = 1.5 s or 10 deg / 5 deg/s = 2 s, whichever is longer."""
+    pair = round_pair(11.94, 12.00, depth=15.0, peg_length=40.0)
+    strat = strategy_for(pair)
+    ex = Executor(strat, SimSettings(friction=0.1), InitialError())
+    try:
+        start = ir.Pose.from_tilt(0.0, 0.0, 30.0, "x", 10.0, 0.0)
+        ex.teleport(start)
+        ex.wrist.set_float(True, True)
+        t0 = ex.t
+        ex._rotate([ir.Pose.from_tilt(0.0, 0.0, 27.0, "x", 0.0, 0.0)], 5.0, 20.0)
+        assert ex.t - t0 == pytest.approx(max(10.0 / 5.0, 3.0 / 2.0), abs=2e-3)
+        for _ in range(500):              # the compliant grip's lag (0.2 mm at O_p) settles
+            ex.step()
+        st = ex.wrist.state()
+        assert abs(st.op_mm[0]) < 0.01 and abs(st.op_mm[1]) < 0.01
+        assert st.tilt_deg < 0.05
+        t1 = ex.t
+        ex._rotate([ir.Pose.from_tilt(0.0, 0.0, 20.0, "x", 2.0, 0.0)], 5.0, 20.0)
+        assert ex.t - t1 == pytest.approx(7.0 / 2.0, abs=2e-3)     # 7 mm at 2 mm/s > 0.4 s
+    finally:
+        ex.scene.close()
 
 
 def test_intuitive_aligned_inserts_and_offset_slips_off():

@@ -130,6 +130,7 @@ class Executor:
         # a long program (a stepped shaft pushed 40 mm at 2 mm/s) gets twice its nominal time
         self.max_time_s = max(settings.max_time_s, 2.0 * nominal_duration_s(strategy) + 5.0)
         self.stall_ref: tuple[float, float] | None = None   # (t, z) of the last progress
+        self._last_commanded: ir.Pose | None = None   # the program's last commanded pose
         self.pen_tol_mm = settings.penetration_tol_mm if settings.penetration_tol_mm is not None \
             else max(tol.SIM_PENETRATION_TOL_MM, tol.SIM_TRIAL_PENETRATION_FRACTION * pair.clearance_mm / 2.0)
 
@@ -175,6 +176,7 @@ class Executor:
 
     def teleport(self, pose: ir.Pose) -> None:
         """Free-space move: put the peg at the (erroneous) pose, at rest."""
+        self._last_commanded = pose
         self.wrist.reset(self.actual_pos(pose), self.actual_wpr(pose))
         self.wrist.set_float(*self.wrist.floating)
 
@@ -251,6 +253,7 @@ class Executor:
         self.wrist.set_orientation(self.actual_wpr(step.start))
         self.wrist.push_velocity(speed, cap)
         z_target_op = self.actual_pos(step.target)[2]
+        self._last_commanded = step.target
         grip_h = self.scene.grip_height_mm
         axis_z = rot_wpr(*self.wrist.target_wpr)[2, 2]
         z_limit_grip = z_target_op + grip_h * axis_z
@@ -272,21 +275,51 @@ class Executor:
                 return                                # held at the cap: the stable contact
 
     def _rotate(self, poses, speed_deg_s: float, force_cap_n: float) -> None:
-        """Turn the held orientation through ``poses`` at ``speed_deg_s`` with the push held."""
+        """Move through ``poses`` with the push held, as the program's linear moves do: each
+        move turns the orientation at ``speed_deg_s`` but takes at least as long as its
+        translation at the push speed (a rotate-back step that puts the stable point 3 mm
+        deeper lasts 1.5 s at 2 mm/s, so the peg sinks to it before the next step)."""
         self._enter_contact_phase()
+        v = self._push_speed()
         if self.wrist.z_mode != "velocity":
-            self.wrist.push_velocity(self._push_speed(), force_cap_n)
+            self.wrist.push_velocity(v, force_cap_n)
         self.wrist.force_cap_n = force_cap_n
         dt = self.settings.time_step_s
+        prev = self._last_commanded
         for pose in poses:
             a = np.array(self.wrist.target_wpr)
             b = np.array(self.actual_wpr(pose))
             span = float(np.max(np.abs(b - a)))
-            n = max(1, int(math.ceil(span / max(speed_deg_s, 1e-9) / dt)))
+            travel = 0.0 if prev is None else math.dist(prev.position_mm, pose.position_mm)
+            duration = max(span / max(speed_deg_s, 1e-9), travel / max(v, 1e-9))
+            n = max(1, int(math.ceil(duration / dt)))
             for k in range(1, n + 1):
-                self.wrist.set_orientation(tuple(a + (b - a) * k / n))
+                self._turn_about_tcp(tuple(a + (b - a) * k / n))
                 self.step()
+            prev = pose
+        self._last_commanded = prev
         self.stall_ref = None
+
+    def _turn_about_tcp(self, wpr) -> None:
+        """Command a new orientation about O_p, the program's TCP: the robot carries the grip
+        point along (the floating carriage and the z servo's reference move by the grip point's
+        displacement), so the turn itself does not swing O_p sideways by grip height x angle."""
+        h = self.scene.grip_height_mm
+        old_axis = rot_wpr(*self.wrist.target_wpr)[:, 2]
+        new_axis = rot_wpr(*wpr)[:, 2]
+        d = h * (new_axis - old_axis)
+        self.wrist.set_orientation(wpr)
+        q = self.p.getJointStates(self.scene.wrist, (0, 1), physicsClientId=self.scene.cid)
+        for j in (0, 1):
+            if self.wrist.floating[j]:
+                self.p.resetJointState(self.scene.wrist, j, q[j][0] + d[j], q[j][1],
+                                       physicsClientId=self.scene.cid)
+            else:
+                self.wrist.target_grip[j] += d[j]
+        if self.wrist.z_mode == "velocity":
+            self.wrist.z_ref += d[2]
+        else:
+            self.wrist.target_grip[2] += d[2]
 
     def _push_speed(self) -> float:
         pushes = self.strategy.steps_of(ir.Push)
