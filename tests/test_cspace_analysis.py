@@ -47,9 +47,14 @@ def test_tilt_choice_names_the_deciding_bound(crank0):
     assert why.startswith("friction") and t == pytest.approx(math.degrees(math.atan(2 * 1.5 * 0.2)) + 1.5 + 1.0)
     assert choose_tilt(1.0, 0.0, 3.0) == (9.0, choose_tilt(1.0, 0.0, 3.0)[1])
     assert "uncertainty" in choose_tilt(1.0, 0.0, 3.0)[1]
+    # ... but at mu 0.2 the valley towards the three-point contact (both chord ends on the
+    # rim, floor slope ~0.3 between walls of slope ~3) squeezes the peg: friction ~2.7 mu
+    # stops it (the simulator agrees, test_sim_validation), so Algorithm 1 raises the tilt
     stick = region_test(Scene.from_pair(round_pair(9.75, 9.80), Orientation("x", t)),
                         friction=0.2)
-    assert stick.exists, stick.reason                       # the chosen tilt slides
+    assert not stick.exists and "sticks" in stick.reason
+    raised = analyze_region(round_pair(9.75, 9.80), friction=0.2)
+    assert raised.exists and raised.tilt_deg > t + 5.0 and "raised to" in raised.tilt_reason
 
 
 def test_rotate_back_schedule(crank0):

@@ -131,3 +131,33 @@ def test_push_force_is_the_cap_and_friction_is_mu():
             # mu x 5 N = -0.5 N
             assert st.force_n[0] == pytest.approx(-0.5 if moves else -lateral_n, abs=0.03)
             x0 = x1
+
+
+@pytest.mark.parametrize("mu,tilt,slides", [(0.1, 19.2, True), (0.2, 33.5, False)])
+def test_valley_slide_agrees_with_the_analysis(mu, tilt, slides):
+    """A peg set on the floor of the valley that leads to the three-point contact, 0.3 mm (mu
+    0.1) or 0.6 mm (mu 0.2) up from the stable point, pushed straight down: the analysis'
+    basin (which counts the squeeze of the valley's two contacts) and the simulator agree on
+    whether it reaches the stable point."""
+    import numpy as np
+
+    from arie_cli.cspace import Orientation, Scene as CScene
+    from arie_cli.cspace.region import test_region
+
+    pair = round_pair(D_PEG, D_HOLE, depth=20.0, peg_length=40.0)
+    cs = CScene.from_pair(pair, Orientation("x", tilt))
+    res = test_region(cs, friction=mu)
+    sx, sy, sz = res.stable_point_mm
+    y0 = sy + (0.3 if slides else 0.6)
+    g = res.grid
+    i = int(round((y0 - g.ys[0]) / (g.ys[1] - g.ys[0])))
+    j = int(round((0.0 - g.xs[0]) / (g.xs[1] - g.xs[0])))
+    assert bool(g.basin[i, j]) is slides
+    s = SimSettings(friction=mu)
+    z0 = float(cs.zstar(np.array([0.0]), np.array([y0]), fine=True)[0])
+    with _scene(pair, s) as sc:
+        w = Wrist(sc)
+        w.reset((0.0, y0, z0 + 0.01), (tilt, 0.0, 0.0))
+        st, _ = _push(sc, w, 2000, speed=2.0, cap=20.0)
+    reached = math.hypot(st.op_mm[0] - sx, st.op_mm[1] - sy) < 0.1
+    assert reached is slides, (st.op_mm, res.stable_point_mm)

@@ -194,14 +194,15 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
         # the peg through the intermediate contacts. Only if that region is no ARIE does every
         # layer get a stage (and a tilt) of its own.
         e1, c1, m1, r1, t1 = _chain(pair, hole, bore, [stages[-1]], tilt_deg, tilt_axis, friction,
-                                    uncertainty_deg, polygon, say, single=True)
+                                    uncertainty_deg, uncertainty_mm, polygon, say, single=True)
         entries += e1
         if c1:
             chosen, min_tilt0, reason0, tilt0 = c1, m1, r1, t1
             stages = [stages[-1]]
     if not chosen:
         e2, chosen, min_tilt0, reason0, tilt0 = _chain(pair, hole, bore, stages, tilt_deg, tilt_axis,
-                                                       friction, uncertainty_deg, polygon, say)
+                                                       friction, uncertainty_deg, uncertainty_mm,
+                                                       polygon, say)
         entries += e2
     yaw_curve = None
     if bore.kind != "round" and chosen:
@@ -223,8 +224,8 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
                         rotate_back=rb, yaw_curve=yaw_curve)
 
 
-def _chain(pair, hole, bore, stages, tilt_deg, tilt_axis, friction, uncertainty_deg, polygon, say,
-           single: bool = False):
+def _chain(pair, hole, bore, stages, tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm,
+           polygon, say, single: bool = False):
     """The stages' regions in order, each at its own tilt; stops at the first stage without an
     ARIE. Returns (entries tried, [(entry, scene)] found, min tilt, tilt reason, tilt) of the
     first stage; ``single``: one stage standing for the whole stepped peg."""
@@ -255,6 +256,8 @@ def _chain(pair, hole, bore, stages, tilt_deg, tilt_axis, friction, uncertainty_
             e = _entry(test, o, stage)
             if found is None and e.exists and chosen:
                 e = _back_project(e, scene, chosen[-1][0], friction)
+            elif e.exists and not chosen:
+                e = _covers(e, uncertainty_mm)
             entries.append(e)
             if e.exists:
                 found = (e, scene)
@@ -290,6 +293,17 @@ def _candidates(t: float, axis: str, min_tilt: float, try_other_axis: bool,
             continue
         seen.add(round(tt, 6))
         yield Orientation(axis, tt, 0.0)
+
+
+def _covers(e: RegionEntry, uncertainty_mm: float) -> RegionEntry:
+    """The first stage's ARIE must remove the robot's position error: every start within
+    sqrt(2) u of the hole axis (errors are drawn per coordinate) must reach the stable point."""
+    need = math.sqrt(2.0) * uncertainty_mm
+    if e.capture_radius_mm is None or e.capture_radius_mm >= need:
+        return e
+    return RegionEntry(**{**e.__dict__, "exists": False,
+                          "reason": e.reason + f"; but that does not cover the position uncertainty "
+                          f"(needs {need:.3f} mm: sqrt(2) x {uncertainty_mm:g} mm)"})
 
 
 def _back_project(e: RegionEntry, scene: Scene, prev: RegionEntry, friction: float) -> RegionEntry:

@@ -11,7 +11,8 @@
    wedges (two-point contact) -- not an ARIE; otherwise the peg is held at the mouth with
    other parts against the bore walls (polygon corners, lower layers of a stepped shaft).
 3. Basin: steepest descent on the grid (8 neighbours); with friction mu a start moves only
-   where the slope exceeds mu. Sinks within 2.5 cells of the stable point count as reaching it.
+   where it slides (:func:`slides`: the slope exceeds mu on a smooth slope, by more in a
+   valley where two contacts squeeze the peg). Sinks within 2.5 cells of the stable point count as reaching it.
 4. Capture radius: the largest radius about the hole axis such that every start of L_p inside
    it is in the basin; the grid estimate is refined along 72 rays where the first failing
    cell is a stuck start: frictionless, by intersecting the ray with the mouth curve (a stuck
@@ -145,6 +146,7 @@ def _grid_basin(z: np.ndarray, h: float, friction: float, target: tuple[int, int
     idx = np.arange(nx * ny).reshape(ny, nx)
     best_slope = np.zeros_like(z)
     ptr = idx.copy()
+    ring = np.zeros((8,) + z.shape)            # descent slope toward each neighbour, by angle
     pad = np.pad(zz, 1, constant_values=np.inf)
     pidx = np.pad(idx, 1, constant_values=-1)
     dirs, dks = [], []
@@ -156,19 +158,49 @@ def _grid_basin(z: np.ndarray, h: float, friction: float, target: tuple[int, int
             nb = pad[1 + di:1 + di + ny, 1 + dj:1 + dj + nx]
             slope = (zz - nb) / dist
             better = slope > best_slope
+            ring[int(round(math.atan2(di, dj) / (math.pi / 4))) % 8] = np.where(np.isfinite(nb), slope, -np.inf)
             best_slope = np.where(better, slope, best_slope)
             ptr = np.where(better, pidx[1 + di:1 + di + ny, 1 + dj:1 + dj + nx], ptr)
             dirs.append((dj / math.hypot(di, dj), di / math.hypot(di, dj)))
             dks.append(np.where(np.isfinite(nb), -slope, 1e300))
     if friction > CSPACE_FLAT_SLOPE:
         best_slope = np.maximum(best_slope, _minnorm_slope(np.array(dirs), np.array(dks)))
-    stuck = best_slope <= max(friction, CSPACE_FLAT_SLOPE)
+    k = np.argmax(ring, axis=0)                # the steepest way down; its two normals:
+    left = np.take_along_axis(ring, ((k + 2) % 8)[None], axis=0)[0]
+    right = np.take_along_axis(ring, ((k - 2) % 8)[None], axis=0)[0]
+    stuck = ~slides(best_slope, -left, -right, friction)
     ptr = np.where(stuck, idx, ptr).ravel()
     for _ in range(int(math.ceil(math.log2(nx * ny))) + 2):
         ptr = ptr[ptr]
     si, sj = np.divmod(ptr, nx)
     near = np.hypot(si - target[0], sj - target[1]) <= 2.5
     return near.reshape(ny, nx) & np.isfinite(z), stuck
+
+
+def slides(descent, rise_left, rise_right, friction: float) -> np.ndarray:
+    """Does a peg pushed straight down slide where z* falls at slope ``descent`` along the way
+    down and rises at slopes ``rise_left`` / ``rise_right`` square to it on either side?
+
+    On a smooth slope (neither side rises) this is descent > mu. In a valley (a crease of z*,
+    two contacts: a tilted round end on the rim at both chord ends) the two contact normals
+    squeeze the peg. Sliding along the floor at slope s between walls rising at b1 and b2 (the
+    walls' gradients g_i have |g_i|^2 = s^2 + b_i^2), the normal forces sum to
+    F (a n_1 + (1 - a) n_2) / (1 + s^2), n_i = sqrt(1 + |g_i|^2), a = b2 / (b1 + b2), so the
+    peg slides only if s sqrt(1 + s^2) > mu (a n_1 + (1 - a) n_2). A vertical wall (b1 -> oo)
+    adds its share b2 and no more. Measured on the 11.94/12.00 pair at 19.2 deg: floor 0.29,
+    walls 2.8, i.e. an effective friction 2.7 mu (the simulator sticks there too)."""
+    s = np.asarray(descent, dtype=float)
+    b1 = np.clip(np.nan_to_num(np.asarray(rise_left, dtype=float), posinf=1e6, neginf=0.0), 0.0, 1e6)
+    b2 = np.clip(np.nan_to_num(np.asarray(rise_right, dtype=float), posinf=1e6, neginf=0.0), 0.0, 1e6)
+    if friction <= CSPACE_FLAT_SLOPE:
+        return s > CSPACE_FLAT_SLOPE
+    tot = b1 + b2
+    valley = (b1 > 0) & (b2 > 0)
+    a = np.where(valley, b2 / np.where(tot > 0, tot, 1.0), 0.0)
+    n1 = np.sqrt(1.0 + s ** 2 + b1 ** 2)
+    n2 = np.sqrt(1.0 + s ** 2 + b2 ** 2)
+    w = np.where(valley, a * n1 + (1.0 - a) * n2, np.sqrt(1.0 + s ** 2))
+    return (s > CSPACE_FLAT_SLOPE) & (s * np.sqrt(1.0 + s ** 2) > friction * w)
 
 
 def _minnorm_slope(u: np.ndarray, d: np.ndarray) -> np.ndarray:
@@ -314,7 +346,10 @@ def _capture_radius(scene: Scene, grid: HeightGrid, stuck: np.ndarray, lo_off, f
             z0 = scene.zstar(qx, qy)
             zp = scene.zstar(qx[:, None] + eps * _DIRS16[None, :, 0],
                              qy[:, None] + eps * _DIRS16[None, :, 1])
-            moves = (z0 - zp.min(axis=1)) > friction * eps
+            kd = np.argmin(zp, axis=1)[:, None]                 # the way down; its normals
+            zl = np.take_along_axis(zp, (kd + 4) % 16, axis=1)[:, 0]
+            zr = np.take_along_axis(zp, (kd - 4) % 16, axis=1)[:, 0]
+            moves = slides((z0 - zp.min(axis=1)) / eps, (zl - z0) / eps, (zr - z0) / eps, friction)
             lo_r[sel] = np.where(moves, mid, lo_r[sel])
             hi_r[sel] = np.where(moves, hi_r[sel], mid)
     edge = np.where(st, 0.5 * (lo_r + hi_r), 0.5 * (r_in + r_out))

@@ -53,7 +53,10 @@ def main() -> None:
             cells[name] = (f"{s.successes}/{s.trials} = {100 * s.ratio:.0f} % "
                            f"[{100 * lo:.0f}, {100 * hi:.0f}]", fails, s.max_force_n, s.median_time_s)
             print(f"{label}: {name} {cells[name]} ({time.perf_counter() - t0:.0f} s wall)", flush=True)
-        rows.append((label, f"{pair.clearance_mm:.2f} mm", cells))
+        bore = pair.hole.section.diameter_mm
+        gaps = " / ".join(f"{bore - l.section.diameter_mm:.2f}" for l in reversed(pair.peg.layers)
+                          if l.section.kind == "round" and l.section.diameter_mm < bore)
+        rows.append((label, f"{gaps} mm", cells))
     print()
     print("| experiment | clearance | paper: intuitive | paper: ARIE | ours: intuitive | ours: ARIE |"
           " our failures (intuitive; ARIE) |")
