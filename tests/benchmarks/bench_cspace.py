@@ -31,16 +31,7 @@ from arie_cli.cspace import Orientation, Scene, analyze_region  # noqa: E402
 from arie_cli.cspace.pieces import hole_convex_pieces, peg_convex_pieces  # noqa: E402
 from arie_cli.cspace.region import test_region  # noqa: E402
 from arie_cli.cspace.testing import round_pair  # noqa: E402
-
-
-def closed_form(r, big_r, tilt_deg):
-    th = math.radians(tilt_deg)
-    c, s = math.cos(th), math.sin(th)
-    y0 = r / c - big_r
-    a, b, cc = 1 / c ** 2 - 1, 2 * y0 / c, r * r + y0 * y0 - big_r * big_r
-    v = (-b + math.sqrt(b * b - 4 * a * cc)) / (2 * a)
-    z0 = -v * s
-    return z0, y0 - z0 * math.tan(th)
+from arie_cli.cspace.testing import three_point_closed_form as closed_form  # noqa: E402
 
 
 CPU = {}
