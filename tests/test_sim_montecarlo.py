@@ -13,7 +13,7 @@ import pytest
 from arie_cli.cspace.testing import round_pair
 from arie_cli.sim.baseline import intuitive_strategy, required_depth
 from arie_cli import ir
-from arie_cli.sim.executor import Executor, InitialError, TrialResult, run_trial
+from arie_cli.sim.executor import Executor, InitialError, TrialResult, nominal_duration_s, run_trial
 from arie_cli.sim.montecarlo import FAILURE_MODES, draw_error, summarize, wilson_interval
 from arie_cli.sim.settings import SimSettings
 from arie_cli.synthesis import strategy_for
@@ -90,6 +90,16 @@ def test_rotation_turns_about_the_tcp_and_lasts_as_long_as_the_move():
         assert ex.t - t1 == pytest.approx(7.0 / 2.0, abs=2e-3)     # 7 mm at 2 mm/s > 0.4 s
     finally:
         ex.scene.close()
+
+
+def test_error_free_arie_trial_inserts_in_the_programs_nominal_time():
+    """No robot error: the ARIE program inserts, and the contact phase lasts what the program's
+    speeds say (pushes, rotate-back moves as long as their turn or translation, the final push)
+    within 10 %."""
+    strat = strategy_for(round_pair(11.94, 12.00, depth=15.0, peg_length=30.0))
+    r = run_trial(strat, SimSettings(friction=0.1), InitialError())
+    assert r.verdict == "inserted", r.message
+    assert r.time_to_insert_s == pytest.approx(nominal_duration_s(strat), rel=0.1)
 
 
 def test_intuitive_aligned_inserts_and_offset_slips_off():

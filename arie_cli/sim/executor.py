@@ -361,24 +361,24 @@ class Executor:
 
 
 def nominal_duration_s(strategy: ir.Strategy) -> float:
-    """The contact phase's duration at the commanded speeds (s): pushes, rotations and the
-    final push from the last commanded pose to the depth check."""
+    """The contact phase's duration at the commanded speeds (s): pushes, rotate-back and yaw
+    moves (each the longer of its turn and its translation at the push speed, as the executor
+    runs them) and the final push from the last commanded pose to the depth check."""
     t, z, speed = 0.0, None, strategy.cell.push_speed_mm_s
+    prev = None
     for st in strategy.steps:
         if isinstance(st, ir.Push):
             t += st.travel_mm / max(st.speed_mm_s, 1e-9)
-            z, speed = st.target.z_mm, st.speed_mm_s
+            z, speed, prev = st.target.z_mm, st.speed_mm_s, st.target
         elif isinstance(st, (ir.RotateBack, ir.YawAlign)):
-            poses = st.poses
-            prev = None
-            for p in poses:
+            for p in st.poses:
                 if prev is not None:
-                    t += max(abs(p.w_deg - prev.w_deg), abs(p.p_deg - prev.p_deg),
-                             abs(p.r_deg - prev.r_deg)) / max(st.speed_deg_s, 1e-9)
+                    turn = max(abs(p.w_deg - prev.w_deg), abs(p.p_deg - prev.p_deg),
+                               abs(p.r_deg - prev.r_deg)) / max(st.speed_deg_s, 1e-9)
+                    t += max(turn, math.dist(prev.position_mm, p.position_mm) / max(speed, 1e-9))
                 prev = p
-            if isinstance(st, ir.RotateBack):
-                t += abs(st.delta_deg) / max(st.speed_deg_s, 1e-9)
-                z = poses[-1].z_mm if poses else z
+            if isinstance(st, ir.RotateBack) and st.poses:
+                z = st.poses[-1].z_mm
         elif isinstance(st, ir.DepthCheck) and z is not None:
             t += max(0.0, z - st.expected.z_mm) / max(speed, 1e-9)
     return t
