@@ -93,7 +93,9 @@ def compile_cmd(
     targets: Annotated[str, typer.Option("--targets", help="Comma-separated: tp, karel, json.")] = "tp,karel,json",
     cell: Annotated[Optional[Path], typer.Option("--cell", help="Cell parameters (TOML; see README).")] = None,
     tilt: Annotated[Optional[float], typer.Option("--tilt", help="Tilt angle in deg (default: chosen by the "
-                                                                 "analysis, 5-10 deg).")] = None,
+                                                                 "analysis from the contact, friction and "
+                                                                 "uncertainty bounds; 19.2 deg for the "
+                                                                 "crankshaft at mu 0.1).")] = None,
     friction: Annotated[Optional[float], typer.Option("--friction", help="Coulomb friction coefficient mu "
                                                                          "(default 0.1).")] = None,
     units: Annotated[Optional[str], typer.Option("--units", help="Units of STL coordinates: mm (default), "
