@@ -43,7 +43,11 @@ def render_png(series: Series | None, title: str, summaries: dict[str, Summary])
     ax_s.barh(names, ratios, xerr=[lo, hi], color="#4C72B0", capsize=4)
     for i, n in enumerate(names):
         s = summaries[n]
-        ax_s.text(1.0, i, f"{s.successes}/{s.trials}", va="center", ha="left", color="white", fontsize=9)
+        # inside the bar when it is wide enough to hold the label, else just past its end
+        inside = 100.0 * s.ratio >= 12.0
+        ax_s.text(1.0 if inside else 100.0 * s.ratio + 1.0, i + (0.0 if inside else 0.25),
+                  f"{s.successes}/{s.trials}", va="center", ha="left",
+                  color="white" if inside else "black", fontsize=9)
     ax_s.set_xlim(0, 100)
     ax_s.set_xlabel("inserted (%), Wilson 95 % interval")
     buf = io.BytesIO()
