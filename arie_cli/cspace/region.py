@@ -12,7 +12,8 @@
    other parts against the bore walls (polygon corners, lower layers of a stepped shaft).
 3. Basin: steepest descent on the grid (8 neighbours); with friction mu a start moves only
    where it slides (:func:`slides`: the slope exceeds mu on a smooth slope, by more in a
-   valley where two contacts squeeze the peg). Sinks within 2.5 cells of the stable point count as reaching it.
+   valley where two contacts squeeze the peg). Sinks within 2.5 cells of the stable point
+   count as reaching it.
 4. Capture radius: the largest radius about the hole axis such that every start of L_p inside
    it is in the basin; the grid estimate is refined along 72 rays where the first failing
    cell is a stuck start: frictionless, by intersecting the ray with the mouth curve (a stuck
@@ -158,7 +159,8 @@ def _grid_basin(z: np.ndarray, h: float, friction: float, target: tuple[int, int
             nb = pad[1 + di:1 + di + ny, 1 + dj:1 + dj + nx]
             slope = (zz - nb) / dist
             better = slope > best_slope
-            ring[int(round(math.atan2(di, dj) / (math.pi / 4))) % 8] = np.where(np.isfinite(nb), slope, -np.inf)
+            k8 = int(round(math.atan2(di, dj) / (math.pi / 4))) % 8
+            ring[k8] = np.where(np.isfinite(nb), slope, -np.inf)
             best_slope = np.where(better, slope, best_slope)
             ptr = np.where(better, pidx[1 + di:1 + di + ny, 1 + dj:1 + dj + nx], ptr)
             dirs.append((dj / math.hypot(di, dj), di / math.hypot(di, dj)))
