@@ -5,7 +5,8 @@ stops when its lowest point is at depth l = (D - d cos theta) / tan theta below 
 (D hole, d peg diameter). The scene's bore is the shared exact decomposition
 (``hole_convex_pieces``) at 360 segments so that its polygon error (0.2 um) stays far below
 what the 0.5 deg case resolves (1 um of D moves l by 0.11 mm). The checks run at 200 solver
-iterations, the setting simulation.md validates for final figures.
+iterations, the setting simulation.md validates for final figures; the 1 deg case also runs
+at the trial settings (the scene's own 92-segment bore, 50 iterations: 2.874 mm measured).
 """
 
 from __future__ import annotations
@@ -38,13 +39,16 @@ def _push(scene, wrist, steps, speed=2.0, cap=5.0):
     return wrist.state(), worst
 
 
-@pytest.mark.parametrize("theta_deg", [1.0, 0.5])
-def test_rigid_tilt_stops_at_whitney_depth(theta_deg):
+@pytest.mark.parametrize("theta_deg,segments,iterations", [
+    (1.0, 360, 200), (0.5, 360, 200),
+    # the settings trials run at: the scene's own bore resolution, 50 iterations
+    (1.0, None, 50)])
+def test_rigid_tilt_stops_at_whitney_depth(theta_deg, segments, iterations):
     pair = round_pair(D_PEG, D_HOLE, depth=20.0)
-    s = SimSettings(friction=0.3, solver_iterations=200).rigid()
+    s = SimSettings(friction=0.3, solver_iterations=iterations).rigid()
     th = math.radians(theta_deg)
     depth = (D_HOLE - D_PEG * math.cos(th)) / math.tan(th)
-    with _scene(pair, s, segments=360) as sc:
+    with _scene(pair, s, segments=segments) as sc:
         w = Wrist(sc)
         # start free (lowest point at half the wedge depth), tilted about X_h, on the bore axis
         w.reset((0.0, 0.0, -0.5 * depth + D_PEG / 2 * math.sin(th)), (theta_deg, 0.0, 0.0))
@@ -53,21 +57,6 @@ def test_rigid_tilt_stops_at_whitney_depth(theta_deg):
     assert -st.lowest_z_mm == pytest.approx(depth, abs=0.1)
     assert max(worst, st.penetration_mm) < 0.002
     assert st.force_mag_n > 0.5 and w.push_n == pytest.approx(2.0)   # pushing at the cap
-
-
-def test_rigid_tilt_at_the_trial_settings():
-    """The settings trials run at (the scene's own bore resolution, 50 iterations) also stop
-    the rigid 1 deg tilt at Whitney's depth within 0.1 mm, with penetration under 2 um."""
-    pair = round_pair(D_PEG, D_HOLE, depth=20.0)
-    s = SimSettings(friction=0.3).rigid()
-    th = math.radians(1.0)
-    depth = (D_HOLE - D_PEG * math.cos(th)) / math.tan(th)
-    with _scene(pair, s) as sc:
-        w = Wrist(sc)
-        w.reset((0.0, 0.0, -0.5 * depth + D_PEG / 2 * math.sin(th)), (1.0, 0.0, 0.0))
-        st, worst = _push(sc, w, 1000, speed=5.0, cap=2.0)
-    assert -st.lowest_z_mm == pytest.approx(depth, abs=0.1)
-    assert max(worst, st.penetration_mm) < 0.002
 
 
 def test_aligned_peg_inserts():
