@@ -7,7 +7,7 @@ on its *vertices* (they lie on the true surface; the faces are chords of it), wi
 
 * a plane (``trimesh.points.plane_fit``: normal and offset);
 * a cylinder: axis from the normals (the direction in which they do not vary), then axis,
-  centre and radius by geometric least squares (``scipy.optimize.least_squares``);
+  centre and radius by geometric least squares (Levenberg-Marquardt, ``features.lsq``);
 * a cone (chamfers, tapers): the same with a radius varying linearly along the axis.
 
 A fit is accepted when no vertex is farther than the fit tolerance from it: ``tol.FIT_MIN_MM``
@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from arie_cli import tolerances as tol
+from arie_cli.features.lsq import levenberg_marquardt
 
 #: at most this many vertices of a patch enter a least-squares fit (an even stride over them)
 FIT_SAMPLE = 6000
@@ -80,16 +81,12 @@ def surface_of(body) -> Surface:
 
 def segment(topology, normals: np.ndarray, angle_deg: float = None) -> tuple[int, np.ndarray]:
     """Connected components of faces joined across edges turning less than ``angle_deg``."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
+    from arie_cli.ingest.topology import vertex_components
 
     angle_deg = tol.PATCH_DIHEDRAL_DEG if angle_deg is None else angle_deg
     adj = topology.face_adjacency()
     cos = np.einsum("ij,ij->i", normals[adj[:, 0]], normals[adj[:, 1]])
-    a = adj[cos > math.cos(math.radians(angle_deg))].astype(np.int32)
-    n = len(normals)
-    g = coo_matrix((np.ones(len(a), dtype=np.float64), (a[:, 0], a[:, 1])), shape=(n, n))
-    return connected_components(g, directed=False)
+    return vertex_components(adj[cos > math.cos(math.radians(angle_deg))], len(normals))
 
 
 def build_surface(vertices: np.ndarray, faces: np.ndarray, topology, normals: np.ndarray,
@@ -180,8 +177,6 @@ def _cylinder_part(fidx, vertices, faces, normals, areas, tols, max_sin):
     Faces are kept whose vertices lie within ``tols[0]``, then (refitted) ``tols[1]`` (mm),
     of the cylinder fitted to the faces kept before (the first guess: the faces whose normal is
     within ``max_sin`` of perpendicular to the patch's normal axis)."""
-    from scipy.optimize import least_squares
-
     fn, fa = normals[fidx], areas[fidx]
     ax, _, _ = _normal_axis(fn, fa)
     sel = np.abs(fn @ ax) < max_sin
@@ -202,7 +197,7 @@ def _cylinder_part(fidx, vertices, faces, normals, areas, tols, max_sin):
             d = q - (x[2] * u + x[3] * v)
             return np.linalg.norm(d - (d @ a)[:, None] * a, axis=1) - x[4]
 
-        x = least_squares(res, np.array([0.0, 0.0, ctr[0], ctr[1], r]), method="lm").x
+        x = levenberg_marquardt(res, np.array([0.0, 0.0, ctr[0], ctr[1], r]))
         a = ax + x[0] * u + x[1] * v
         a = a / np.linalg.norm(a)
         o = p0 + x[2] * u + x[3] * v
@@ -320,9 +315,7 @@ def _frame(ax: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def circle_fit(xy: np.ndarray) -> tuple[np.ndarray, float]:
     """Centre (2,) and radius of the circle nearest points (n, 2) in the geometric least-squares
-    sense (algebraic Kasa fit refined by ``scipy.optimize.least_squares``)."""
-    from scipy.optimize import least_squares
-
+    sense (algebraic Kasa fit refined by Levenberg-Marquardt)."""
     p = np.asarray(xy, dtype=np.float64)
     m = p.mean(axis=0)
     q = p - m
@@ -341,17 +334,14 @@ def circle_fit(xy: np.ndarray) -> tuple[np.ndarray, float]:
         return np.column_stack([(x[0] - q[:, 0]) / d, (x[1] - q[:, 1]) / d, -np.ones(len(q))])
 
     if len(p) >= 3 and r0 > 0:
-        out = least_squares(res, np.array([c0[0], c0[1], r0]), jac=jac, method="lm",
-                            xtol=1e-15, ftol=1e-15, gtol=1e-15)
-        x = out.x
+        x = levenberg_marquardt(res, np.array([c0[0], c0[1], r0]), jac=jac,
+                                xtol=1e-15, ftol=1e-15, gtol=1e-15)
         return m + x[:2], float(abs(x[2]))
     return m + c0, r0
 
 
 def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
             edges=None) -> Patch:
-    from scipy.optimize import least_squares
-
     fn, fa = normals[fidx], areas[fidx]
     if len(vidx) < 6:
         return Patch(c, "free", fidx, vidx, area)
@@ -389,7 +379,7 @@ def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
     if exact and not cone:
         x = x0                      # exactly coplanar normals: the axis is exact already
     else:
-        x = least_squares(res, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+        x = levenberg_marquardt(res, x0, xtol=1e-15, ftol=1e-15, gtol=1e-15)
     a, o = unpack(x)
     if exact and not cone:
         a = ax0

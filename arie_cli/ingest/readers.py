@@ -14,6 +14,7 @@ from __future__ import annotations
 import io
 import os
 import stat
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,7 +23,7 @@ import numpy as np
 from arie_cli import tolerances as tol
 from arie_cli.errors import GeometryError, InputError
 from arie_cli.native import quiet_c_output
-from arie_cli.ingest.topology import Topology, stable_order, unique_first_inverse
+from arie_cli.ingest.topology import Topology, stable_order, unique_first_inverse, vertex_components
 
 UNIT_SCALE_TO_MM = {"mm": 1.0, "inch": 25.4, "in": 25.4, "m": 1000.0, "cm": 10.0}
 STL_SUFFIXES = (".stl",)
@@ -204,50 +205,37 @@ def _looks_ascii(data: bytes) -> bool:
 
 
 def _read_step(path: Path):
-    import trimesh
+    from arie_cli.ingest.glb import GlbError, read_glb, step_to_glb
 
-    try:
-        import cascadio
-    except ImportError:  # pragma: no cover - cascadio is a dependency
-        raise InputError("reading STEP needs the 'cascadio' package", path) from None
     data = _read_bytes(path)
     head = data[:64].lstrip()
     if not head.startswith(b"ISO-10303-21"):
         raise InputError("not a STEP file (no ISO-10303-21 header)", path)
     try:
         with quiet_c_output():          # OpenCASCADE's own prints (fd 1 and 2)
-            glb = cascadio.load(data, file_type="step", tol_linear=tol.STEP_TOL_LINEAR_MM,
-                                tol_angular=tol.STEP_TOL_ANGULAR_RAD, tol_relative=False,
-                                include_brep=True, brep_types={"cylinder", "cone"})
-        scene = trimesh.load(io.BytesIO(glb), file_type="glb")
-    except Exception as e:  # noqa: BLE001
+            glb = step_to_glb(data, tol_linear=tol.STEP_TOL_LINEAR_MM, tol_angular=tol.STEP_TOL_ANGULAR_RAD)
+        meshes = read_glb(glb)
+    except ImportError:  # pragma: no cover - cascadio is a dependency
+        raise InputError("reading STEP needs the 'cascadio' package", path) from None
+    except (GlbError, KeyError, IndexError, TypeError, ValueError, struct.error) as e:
         raise InputError("not a readable STEP: OpenCASCADE could not translate it "
                          f"({type(e).__name__})", path) from None
-    geoms = scene.dump(concatenate=False) if hasattr(scene, "dump") else [scene]
+    except Exception as e:  # noqa: BLE001 - the translator's own failures
+        raise InputError("not a readable STEP: OpenCASCADE could not translate it "
+                         f"({type(e).__name__})", path) from None
     out = []
     # cascadio writes metres whatever the STEP unit
     scale = 1000.0
-    for g in geoms:
-        if not hasattr(g, "faces") or len(g.faces) == 0:
+    for m in meshes:
+        if len(m.faces) == 0:
             continue
-        verts = np.asarray(g.vertices, dtype=np.float64) * scale
+        verts = m.vertices * scale
         if not np.isfinite(verts).all():
             raise InputError("contains NaN or infinite coordinates", path)
-        brep = []
-        md = (g.metadata or {}).get("cascadio", {}) if hasattr(g, "metadata") else {}
-        for p in md.get("brep_primitives", []) or []:
-            name = type(p).__name__
-            try:
-                if name == "Cylinder":
-                    brep.append(BrepCylinder(tuple(float(c) * scale for c in p.origin),
-                                             tuple(float(c) for c in p.axis), float(p.radius) * scale))
-                elif name == "Cone":
-                    brep.append(BrepCylinder(tuple(float(c) * scale for c in p.origin),
-                                             tuple(float(c) for c in p.axis),
-                                             float(p.radius) * scale, float(p.half_angle)))
-            except (AttributeError, TypeError, ValueError):
-                continue
-        out.append((verts, np.asarray(g.faces, dtype=np.int64), brep))
+        # exact cylinders only: cones (chamfers) carry no radius that features snap to
+        brep = [BrepCylinder(tuple(float(c) * scale for c in origin), tuple(float(c) for c in axis),
+                             float(radius) * scale) for origin, axis, radius in m.cylinders]
+        out.append((verts, m.faces, brep))
     if not out:
         raise InputError("not a mesh: the STEP file holds no solid", path)
     return out
@@ -284,14 +272,9 @@ def _merge(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 def _split_components(verts: np.ndarray, faces: np.ndarray):
     """Yield (vertices, faces) of each edge-connected component, largest first."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     verts, faces = _merge(verts, faces)
     n = len(verts)
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]]])
-    g = coo_matrix((np.ones(len(e), dtype=np.int8), (e[:, 0], e[:, 1])), shape=(n, n))
-    ncomp, labels = connected_components(g, directed=False)
+    ncomp, labels = vertex_components(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]]]), n)
     if ncomp == 1:
         return [(verts, faces)]
     # faces and vertices grouped by component with one stable sort each (not a pass over the

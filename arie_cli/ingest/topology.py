@@ -69,6 +69,36 @@ def stable_order(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return order, sk
 
 
+def vertex_components(edges: np.ndarray, n: int) -> tuple[int, np.ndarray]:
+    """Connected components of the undirected graph on ``n`` vertices with ``edges`` (k, 2):
+    (number of components, label (n,) of every vertex). Components are numbered in the order of
+    their smallest vertex (the numbering of ``scipy.sparse.csgraph.connected_components``).
+
+    Vectorised union-find: every edge whose ends have different roots hooks the larger root
+    under the smaller (``minimum.at``), then pointers jump to their roots, until every edge
+    joins one root. A vertex's parent never exceeds it, so the roots are the components'
+    smallest vertices. (This keeps scipy.sparse -- 0.3 s to import -- off the STEP path.)
+    """
+    parent = np.arange(n, dtype=np.int64)
+    e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    u, v = e[:, 0], e[:, 1]
+    while len(u):
+        pu, pv = parent[u], parent[v]
+        differ = pu != pv
+        if not differ.any():
+            break
+        u, v, pu, pv = u[differ], v[differ], pu[differ], pv[differ]   # joined edges stay joined
+        np.minimum.at(parent, np.maximum(pu, pv), np.minimum(pu, pv))
+        while True:
+            jumped = parent[parent]
+            if np.array_equal(jumped, parent):
+                break
+            parent = jumped
+    roots = parent == np.arange(n)
+    rank = np.cumsum(roots) - 1
+    return int(roots.sum()), rank[parent]
+
+
 class Topology:
     """Unique edges of ``faces`` (m, 3) over ``n_vertices`` vertices.
 
