@@ -12,11 +12,22 @@ from pathlib import Path
 
 from arie_cli.errors import InputError
 from arie_cli.lint.diagnostic import Diagnostic, has_errors
-from arie_cli.lint.karel import lint_karel, lint_karel_lines
-from arie_cli.lint.tp import lint_tp, lint_tp_lines
 
 __all__ = ["Diagnostic", "has_errors", "lint_file", "lint_karel", "lint_karel_lines", "lint_tp",
            "lint_tp_lines"]
+
+# The TP and KAREL checkers load on first use: `arie compile` imports this package only for the
+# URScript parser (arie_cli.lint.urscript_syntax, for the manifest), which needs neither.
+_LAZY = {"lint_karel": "arie_cli.lint.karel", "lint_karel_lines": "arie_cli.lint.karel",
+         "lint_tp": "arie_cli.lint.tp", "lint_tp_lines": "arie_cli.lint.tp"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def lint_file(path: str | Path, *, max_name: int | None = None,
@@ -46,11 +57,15 @@ def lint_file(path: str | Path, *, max_name: int | None = None,
                                          "file?)", p)
             with open(p, encoding="latin-1", newline="") as f:
                 if ext == ".ls":
+                    from arie_cli.lint.tp import lint_tp_lines
+
                     return lint_tp_lines(f, path=str(p), max_name=max_name, max_r=max_r,
                                          max_pr=max_pr, contact_speed_mm_s=contact_speed_mm_s,
                                          macros=macros)
                 dirs = tuple(Path(d) for d in include_dirs) + (
                     p.parent, p.parent / "include", p.parent.parent / "include")
+                from arie_cli.lint.karel import lint_karel_lines
+
                 return lint_karel_lines(f, path=str(p), include_dirs=dirs,
                                         name_chars=karel_name_chars)
         data = p.read_bytes()
