@@ -119,3 +119,53 @@ def test_largest_distance_inside_the_hull_equals_shapelys():
         for bound in (0.5 * ref, 2.0 * ref + 1e-9):
             got = _max_distance_to_ring(ring, h, at_most=bound)
             assert (got <= bound) == (ref <= bound)
+
+
+def _cycles_by_walking(nxt):
+    """The reference: walk each cycle from its smallest unseen index."""
+    n = len(nxt)
+    seen = np.zeros(n, dtype=bool)
+    out = []
+    for start in range(n):
+        if seen[start]:
+            continue
+        cyc, j = [start], int(nxt[start])
+        while j != start:
+            cyc.append(j)
+            j = int(nxt[j])
+        seen[cyc] = True
+        out.append(np.asarray(cyc))
+    return out
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_section_cycles_match_walking_them(seed):
+    from arie_cli.features.slicing import _cycles
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 3000))
+    if seed % 2:                                    # one or a few long cycles (fine sections)
+        order = rng.permutation(n)
+        nxt = np.empty(n, dtype=np.int64)
+        nxt[order] = np.roll(order, -1)
+    else:
+        nxt = rng.permutation(n)
+    got, want = _cycles(nxt), _cycles_by_walking(nxt)
+    assert len(got) == len(want)
+    assert all(np.array_equal(a, b) for a, b in zip(got, want))
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_ring_positions_match_a_dict_lookup(seed):
+    from arie_cli.features.sections import _positions_in
+
+    rng = np.random.default_rng(seed)
+    ring = np.round(rng.normal(size=(int(rng.integers(0, 60)), 2)), 1)
+    if len(ring) > 2 and seed % 2:
+        ring[0] = ring[-1]                          # a repeated vertex: the last index wins
+    pick = ring[rng.integers(0, len(ring), size=15)] if len(ring) else np.zeros((0, 2))
+    pts = np.vstack([pick, np.round(rng.normal(size=(15, 2)), 1)])
+    index = {(float(x), float(y)): k for k, (x, y) in enumerate(ring)}
+    want = [index.get((float(x), float(y)), -1) for x, y in pts]
+    assert _positions_in(pts, ring).tolist() == want
+    assert _positions_in(np.array([[-0.0, 1.0]]), np.array([[0.0, 1.0]])).tolist() == [0]

@@ -60,6 +60,29 @@ def _dedupe(ring: np.ndarray) -> np.ndarray:
     return ring[step > 1e-12]
 
 
+def _positions_in(pts: np.ndarray, ring: np.ndarray) -> np.ndarray:
+    """For every point of ``pts`` (n, 2), the index of the ring vertex with exactly its
+    coordinates (the last one if the ring repeats it), or -1. The coordinate pairs are sorted
+    as complex numbers (numpy orders them by real, then imaginary part) and each point is found
+    by binary search (a dict of 10^4 tuples took 0.1 s a call)."""
+    def key(a):
+        a = np.asarray(a, dtype=np.float64)
+        k = np.empty(len(a), dtype=np.complex128)
+        k.real = a[:, 0] + 0.0                               # + 0.0: -0.0 == 0.0, as a dict has it
+        k.imag = a[:, 1] + 0.0
+        return k
+
+    if len(ring) == 0 or len(pts) == 0:
+        return np.full(len(pts), -1, dtype=np.int64)
+    rk, pk = key(ring), key(pts)
+    order = np.argsort(rk, kind="stable")
+    sk = rk[order]
+    j = np.searchsorted(sk, pk, side="right") - 1           # the last equal one, as a dict keeps
+    jj = np.maximum(j, 0)
+    hit = (j >= 0) & (sk[jj] == pk)
+    return np.where(hit, order[jj], -1).astype(np.int64)
+
+
 def _max_distance_to_ring(pts: np.ndarray, ring: np.ndarray, at_most: float | None = None) -> float:
     """The largest distance of ``pts`` (n, 2) from the closed polyline through ``ring`` (m, 2),
     mm; with ``at_most``, any value above it may be returned as soon as the answer is known to
@@ -70,8 +93,7 @@ def _max_distance_to_ring(pts: np.ndarray, ring: np.ndarray, at_most: float | No
     point-by-point distance to an 8000-vertex hull took 1.6 s a ring."""
     ring = np.asarray(ring, dtype=float)
     pts = np.asarray(pts, dtype=float)
-    index = {(float(x), float(y)): k for k, (x, y) in enumerate(ring)}
-    pos = np.array([index.get((float(x), float(y)), -1) for x, y in pts])
+    pos = _positions_in(pts, ring)
     rest = np.flatnonzero(pos < 0)
     if len(rest) == 0:
         return 0.0

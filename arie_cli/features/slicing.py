@@ -87,25 +87,37 @@ class Slicer:
 
 
 def _cycles(nxt: np.ndarray) -> list[np.ndarray]:
-    """Cycles of a permutation ``nxt`` (n,) as index arrays, in a stable order."""
+    """Cycles of a permutation ``nxt`` (n,) as index arrays, in a stable order: by their smallest
+    index, each starting there and following ``nxt``.
+
+    Vectorised (a section of a fine mesh has 10^4-10^5 points): pointer doubling gives every
+    point its cycle's smallest index; then, with each cycle cut before that index, list ranking
+    gives every point its distance to the cycle's end; one sort by (cycle, position) lists them.
+    """
+    nxt = np.asarray(nxt, dtype=np.int64)
     n = len(nxt)
-    seen = np.zeros(n, dtype=bool)
-    succ = nxt.tolist()
-    out = []
-    for start in range(n):
-        if seen[start]:
-            continue
-        cyc = [start]
-        j = succ[start]
-        guard = 0
-        while j != start and guard <= n:
-            cyc.append(j)
-            j = succ[j]
-            guard += 1
-        arr = np.asarray(cyc, dtype=np.int64)
-        seen[arr] = True
-        out.append(arr)
-    return out
+    if n == 0:
+        return []
+    low = np.arange(n, dtype=np.int64)
+    step = nxt.copy()
+    span = 1
+    while span < n:                       # after k rounds, low = min over 2^k successors
+        np.minimum(low, low[step], out=low)
+        step = step[step]
+        span *= 2
+    # cut each cycle before its smallest point: the point whose successor is the cycle's
+    # smallest becomes the end; rank = number of steps to the end
+    end = nxt == low
+    parent = np.where(end, np.arange(n), nxt)
+    rank = (~end).astype(np.int64)
+    span = 1
+    while span < n:
+        rank = rank + rank[parent]
+        parent = parent[parent]
+        span *= 2
+    order = np.lexsort((-rank, low))      # by cycle, then from the start (largest rank) on
+    starts = np.flatnonzero(np.r_[True, low[order][1:] != low[order][:-1]])
+    return np.split(order, starts[1:])
 
 
 def rings_to_material(rings: list[np.ndarray]):
