@@ -87,11 +87,23 @@ class Curve:
         if self.poly is None:
             a = 2.0 * math.pi * s
             return self.center[0] + self.radius * np.cos(a), self.center[1] + self.radius * np.sin(a)
+        cum, dcum, px, py, dx, dy = self._segments
+        i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(px) - 1)
+        t = (s - cum[i]) / dcum[i]
+        return px[i] + t * dx[i], py[i] + t * dy[i]
+
+    @cached_property
+    def _segments(self):
+        """Per edge: start parameter, parameter length, start point and edge vector (x, y)."""
         p = self.poly
         q, _, cum = self._geom[:3]
-        i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(p) - 1)
-        t = (s - cum[i]) / (cum[i + 1] - cum[i])
-        return p[i, 0] + t * (q[i, 0] - p[i, 0]), p[i, 1] + t * (q[i, 1] - p[i, 1])
+        return (cum, cum[1:] - cum[:-1], p[:, 0].copy(), p[:, 1].copy(), q[:, 0] - p[:, 0],
+                q[:, 1] - p[:, 1])
+
+    @cached_property
+    def cache(self) -> dict:
+        """Per-curve memo of what the height map derives from the curve alone (its samples)."""
+        return {}
 
     def dist_out(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Outward distance (negative inside): radial for circles, max edge offset for convex
@@ -288,32 +300,41 @@ class PosedPeg:
         vy = np.asarray(vy, dtype=float)
         return self.lower_sep(vx, vy, 0.0, 0.0)
 
-    def lower_sep(self, sx, sy, qx, qy) -> np.ndarray:
+    def lower_sep(self, sx, sy, qx, qy, pieces=None) -> np.ndarray:
         """B(s - q) for broadcastable (sx, sy) and (qx, qy): the linear parts are formed on
-        each operand before broadcasting (cheap for samples x queries)."""
+        each operand before broadcasting (cheap for samples x queries), once for all pieces.
+        ``pieces``: indices of the pieces to include (all when None)."""
         d = self.d
         ex, ey = self.ex, self.ey
         sx, sy, qx, qy = (np.asarray(a, dtype=float) for a in (sx, sy, qx, qy))
         shape = np.broadcast_shapes(sx.shape, sy.shape, qx.shape, qy.shape)
         best = np.full(shape, np.inf)
         az = (sx * ex[2] + sy * ey[2]) - (qx * ex[2] + qy * ey[2])
-        for pc, prep in zip(self.model.pieces, self._prep):
+        s0, s1 = sx * ex[0] + sy * ey[0], sx * ex[1] + sy * ey[1]     # peg X, Y of s (its line)
+        q0, q1 = qx * ex[0] + qy * ey[0], qx * ex[1] + qy * ey[1]
+        qb = x0 = y0 = None
+        slabs = {}
+        d2 = d[2]
+        a2 = d[0] ** 2 + d[1] ** 2
+        for k in (range(len(self._prep)) if pieces is None else pieces):
+            pc, prep = self.model.pieces[k], self._prep[k]
             if pc.radius is not None:
-                wx = (sx * ex[0] + sy * ey[0] - pc.center[0]) - (qx * ex[0] + qy * ey[0])
-                wy = (sx * ex[1] + sy * ey[1] - pc.center[1]) - (qx * ex[1] + qy * ey[1])
-                a2 = d[0] ** 2 + d[1] ** 2
+                sc0 = s0 - pc.center[0]
+                sc1 = s1 - pc.center[1]
+                wx = sc0 - q0
+                wy = sc1 - q1
                 lo = np.subtract(pc.z0, az)
-                lo /= d[2]
+                lo /= d2
                 hi = np.subtract(pc.z1, az)
-                hi /= d[2]
+                hi /= d2
                 w2 = np.multiply(wx, wx)
                 w2 += wy * wy
                 if a2 < 1e-18:
                     lo[w2 > pc.radius ** 2] = np.inf
                 else:
-                    b = (sx * ex[0] + sy * ey[0] - pc.center[0]) * d[0] + \
-                        (sx * ex[1] + sy * ey[1] - pc.center[1]) * d[1] - \
-                        ((qx * ex[0] + qy * ey[0]) * d[0] + (qx * ex[1] + qy * ey[1]) * d[1])
+                    if qb is None:
+                        qb = q0 * d[0] + q1 * d[1]
+                    b = sc0 * d[0] + sc1 * d[1] - qb
                     b = np.broadcast_to(b, shape)
                     w2 -= pc.radius ** 2
                     w2 *= -a2
@@ -326,30 +347,37 @@ class PosedPeg:
                     np.subtract(sq, b, out=sq)
                     sq /= a2
                     np.minimum(hi, sq, out=hi)
+                hi += 1e-12
                 with np.errstate(invalid="ignore"):
-                    miss = ~(lo <= hi + 1e-12)
+                    miss = ~(lo <= hi)
                 lo[miss] = np.inf
                 np.minimum(best, lo, out=best)
             else:
                 e1, e2, dn, (ya, xa), (yb, xb), ymin, ymax = prep
                 # the vertical line projects to a line along e1 in the peg's XY plane: its chord
-                # through the convex polygon at height y' = a . e2 (two monotone chains)
-                c1 = (ex[0] * e1[0] + ex[1] * e1[1], ey[0] * e1[0] + ey[1] * e1[1])
-                c2 = (ex[0] * e2[0] + ex[1] * e2[1], ey[0] * e2[0] + ey[1] * e2[1])
-                x0 = np.broadcast_to((sx * c1[0] + sy * c1[1]) - (qx * c1[0] + qy * c1[1]), shape)
-                y0 = np.broadcast_to((sx * c2[0] + sy * c2[1]) - (qx * c2[0] + qy * c2[1]), shape)
+                # through the convex polygon at height y' = a . e2 (two monotone chains); e1, e2
+                # and so the line's (x', y') are the same for every prism
+                if x0 is None:
+                    c1 = (ex[0] * e1[0] + ex[1] * e1[1], ey[0] * e1[0] + ey[1] * e1[1])
+                    c2 = (ex[0] * e2[0] + ex[1] * e2[1], ey[0] * e2[0] + ey[1] * e2[1])
+                    x0 = np.broadcast_to((sx * c1[0] + sy * c1[1]) - (qx * c1[0] + qy * c1[1]), shape)
+                    y0 = np.broadcast_to((sx * c2[0] + sy * c2[1]) - (qx * c2[0] + qy * c2[1]), shape)
                 xl = np.interp(y0, ya, xa)
                 xr = np.interp(y0, yb, xb)
                 xl, xr = np.minimum(xl, xr), np.maximum(xl, xr)
                 ok = (y0 >= ymin - 1e-12) & (y0 <= ymax + 1e-12)
-                lo = np.broadcast_to((pc.z0 - az) / d[2], shape).copy()
-                hi = np.broadcast_to((pc.z1 - az) / d[2], shape).copy()
+                if (pc.z0, pc.z1) not in slabs:
+                    slabs[pc.z0, pc.z1] = (np.broadcast_to((pc.z0 - az) / d2, shape),
+                                           np.broadcast_to((pc.z1 - az) / d2, shape))
+                lo, hi = slabs[pc.z0, pc.z1]
                 if dn > 1e-12:
-                    np.maximum(lo, (xl - x0) / dn, out=lo)
-                    np.minimum(hi, (xr - x0) / dn, out=hi)
+                    lo = np.maximum(lo, (xl - x0) / dn)
+                    hi = np.minimum(hi, (xr - x0) / dn)
                 else:
                     ok &= (x0 >= xl - 1e-12) & (x0 <= xr + 1e-12)
-                val = np.where(ok & (lo <= hi + 1e-12), lo, np.inf)
+                hi = hi + 1e-12
+                ok &= lo <= hi
+                val = np.where(ok, lo, np.inf)
                 np.minimum(best, val, out=best)
         return best
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -61,41 +62,91 @@ class Scene:
 
     # -------------------------------------------------------------------------- z* --------
     def zstar(self, qx, qy, fine: bool = False) -> np.ndarray:
-        """z* at query points (arrays of one shape), hole frame, mm."""
+        """z* at query points (arrays of one shape), hole frame, mm.
+
+        A term is evaluated only at the query points where it can exceed the terms already
+        taken: B is never below the lowest point of the peg (of a piece), so a curve at height h
+        cannot lift z* above h - z_low, nor a peg point p above the face's top minus p_z. The
+        skipped terms could not change the maximum: the result is the same, bit for bit."""
         qx = np.asarray(qx, dtype=float)
         qy = np.asarray(qy, dtype=float)
         shape = np.broadcast(qx, qy).shape
         qx, qy = np.broadcast_to(qx, shape).ravel(), np.broadcast_to(qy, shape).ravel()
         out = np.full(qx.shape, -np.inf)
-        for curve, h in self.hole.curves:
-            out = np.maximum(out, h - self._curve_min(curve, qx, qy, fine))
-        out = np.maximum(out, self._extreme_terms(qx, qy, fine))
+        zlow = self._piece_low.min()
+        for curve, h in sorted(self.hole.curves, key=lambda ch: -ch[1]):
+            sel = _where(h - zlow + _BOUND_SLACK > out)
+            if sel is None:
+                out = np.maximum(out, h - self._curve_min(curve, qx, qy, fine, h - out))
+            elif len(sel):
+                term = h - self._curve_min(curve, qx[sel], qy[sel], fine, h - out[sel])
+                out[sel] = np.maximum(out[sel], term)
+        self._extreme_terms(qx, qy, fine, out)
         return out.reshape(shape)
 
-    def _samples(self, curve: Curve, fine: bool) -> np.ndarray:
+    @cached_property
+    def _piece_low(self) -> np.ndarray:
+        """Lowest height of each peg piece relative to O_p (hole frame, mm): B >= it."""
+        rot = self.peg.rot
+        low = []
+        for pc in self.peg_model.pieces:
+            if pc.radius is None:
+                z = np.column_stack([pc.poly, np.full(len(pc.poly), 0.0)]) @ rot[2]
+                low.append(float(z.min()) + min(pc.z0 * rot[2, 2], pc.z1 * rot[2, 2]))
+            else:
+                c = rot[2, 0] * pc.center[0] + rot[2, 1] * pc.center[1]
+                low.append(c + min(pc.z0 * rot[2, 2], pc.z1 * rot[2, 2])
+                           - pc.radius * math.hypot(rot[2, 0], rot[2, 1]))
+        return np.array(low)
+
+    def _samples(self, curve: Curve, fine: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(s, x, y): the curve's sample parameters and points (memoised on the curve)."""
+        key = ("samples", fine)
+        if key in curve.cache:
+            return curve.cache[key]
         if curve.poly is None:
             k = 256 if fine else CSPACE_RIM_SAMPLES
-            return np.arange(k) / k
-        corners = curve.corners_param()
-        many = len(corners) > 24              # a ring with tessellated arcs: corners suffice
-        per = (2 if many else 24) if fine else (1 if many else 6)
-        nxt = np.append(corners[1:], 1.0)
-        extra = [c + (n - c) * np.arange(1, per) / per for c, n in zip(corners, nxt)]
-        return np.sort(np.concatenate([corners] + extra))
-
-    def _curve_min(self, curve: Curve, qx: np.ndarray, qy: np.ndarray, fine: bool) -> np.ndarray:
-        """min over the curve of B(c - q) for every query point q."""
-        s = self._samples(curve, fine)
+            s = np.arange(k) / k
+        else:
+            corners = curve.corners_param()
+            many = len(corners) > 24              # a ring with tessellated arcs: corners suffice
+            per = (2 if many else 24) if fine else (1 if many else 6)
+            nxt = np.append(corners[1:], 1.0)
+            extra = [c + (n - c) * np.arange(1, per) / per for c, n in zip(corners, nxt)]
+            s = np.sort(np.concatenate([corners] + extra))
         cx, cy = curve.point(s)
+        curve.cache[key] = (s, cx, cy)
+        return s, cx, cy
+
+    def _curve_min(self, curve: Curve, qx: np.ndarray, qy: np.ndarray, fine: bool,
+                   cap: np.ndarray | None = None) -> np.ndarray:
+        """min over the curve of B(c - q) for every query point q (exact where it is below
+        ``cap``, the value under which it matters; pieces whose lowest point is above the cap
+        and above the best sample of the lower pieces everywhere are left out)."""
+        s, cx, cy = self._samples(curve, fine)
         out = np.empty(qx.shape)
         step = max(1, _CHUNK_ELEMS // len(s))
+        low = self._piece_low
+        order = np.argsort(low, kind="stable")
         for a in range(0, len(qx), step):
             px, py = qx[a:a + step], qy[a:a + step]
-            vals = self.peg.lower_sep(cx[:, None], cy[:, None], px[None, :], py[None, :])
+            pieces = [int(order[0])]
+            vals = self.peg.lower_sep(cx[:, None], cy[:, None], px[None, :], py[None, :], pieces)
+            for k in order[1:]:
+                bound = vals.min(axis=0)
+                if cap is not None:
+                    bound = np.minimum(bound, cap[a:a + step] + _BOUND_SLACK)
+                if low[k] >= bound.max():
+                    break                         # the pieces are in order of their lowest point
+                pieces.append(int(k))
+                np.minimum(vals, self.peg.lower_sep(cx[:, None], cy[:, None], px[None, :],
+                                                    py[None, :], [int(k)]), out=vals)
+            if len(pieces) == len(order):
+                pieces = None
 
-            def f(t, px=px, py=py):
+            def f(t, px=px, py=py, pieces=pieces):
                 x, y = curve.point(t)
-                return self.peg.lower_sep(x, y, px, py)
+                return self.peg.lower_sep(x, y, px, py, pieces)
             if not fine:
                 best = vals.min(axis=0)
                 for j in _candidates(vals, 2):
@@ -107,44 +158,85 @@ class Scene:
                 out[a:a + step] = _zoom_min(f, s, vals, 4)
         return out
 
-    def _extreme_terms(self, qx: np.ndarray, qy: np.ndarray, fine: bool) -> np.ndarray:
-        """max over peg corners / end circles over face interiors of T(p + q) - p_z."""
-        out = np.full(qx.shape, -np.inf)
+    def _extreme_terms(self, qx: np.ndarray, qy: np.ndarray, fine: bool,
+                       out: np.ndarray) -> None:
+        """out = max(out, max over peg corners / end circles over face interiors of
+        T(p + q) - p_z), in place; a point is tried only at the query points where it can
+        exceed ``out`` (T is at most the face's top there)."""
         pts, circles = self.peg.extreme
         faces = self.hole.faces
+        tops = [_face_top(f) for f in faces]
         if len(pts):
             step = max(1, _CHUNK_ELEMS // len(pts))
             for a in range(0, len(qx), step):             # all corners at once, per block
-                px = pts[:, 0, None] + qx[None, a:a + step]
-                py = pts[:, 1, None] + qy[None, a:a + step]
-                for f in faces:
-                    v = (f.value(px, py) - pts[:, 2, None]).max(axis=0)
-                    out[a:a + step] = np.maximum(out[a:a + step], v)
+                ob = out[a:a + step]
+                for f, top in zip(faces, tops):
+                    # the corners that can exceed out at some point of the block (the others
+                    # give at most out there: leaving them out does not change the maximum)
+                    use = top - pts[:, 2] + _BOUND_SLACK > ob.min()
+                    if not use.any():
+                        continue
+                    pu = pts[use]
+                    px = pu[:, 0, None] + qx[None, a:a + step]
+                    py = pu[:, 1, None] + qy[None, a:a + step]
+                    v = (f.value(px, py) - pu[:, 2, None]).max(axis=0)
+                    np.maximum(ob, v, out=ob)
         for idx, (c, u, w, r) in enumerate(circles):
             if idx % 2 == 1 and not self._use_top_circles:
                 continue                      # a top end circle can never be the first contact
             g = np.array([u[2], w[2]])
             n = np.linalg.norm(g)
             low = c - r * (g[0] * u + g[1] * w) / n if n > 1e-15 else c
-            for f in faces:
-                if f.chamfer_of is None:      # flat face: the circle's lowest point, if over it
-                    out = np.maximum(out, f.value(low[0] + qx, low[1] + qy) - low[2])
+            for f, top in zip(faces, tops):
+                sel = _where(top - low[2] + _BOUND_SLACK > out)
+                if sel is None:
+                    sx, sy = qx, qy
+                elif not len(sel):
                     continue
-                k = 256 if fine else 48
-                phi = 2 * math.pi * np.arange(k) / k
+                else:
+                    sx, sy = qx[sel], qy[sel]
+                if f.chamfer_of is None:      # flat face: the circle's lowest point, if over it
+                    v = f.value(low[0] + sx, low[1] + sy) - low[2]
+                else:
+                    v = -self._circle_face_min(f, c, u, w, r, sx, sy, fine)
+                if sel is None:
+                    np.maximum(out, v, out=out)
+                else:
+                    out[sel] = np.maximum(out[sel], v)
 
-                def g_of(t, f=f, c=c, u=u, w=w, r=r):
-                    ct, st = np.cos(t), np.sin(t)
-                    px = c[0] + r * (ct * u[0] + st * w[0])
-                    py = c[1] + r * (ct * u[1] + st * w[1])
-                    pz = c[2] + r * (ct * u[2] + st * w[2])
-                    return -(f.value(px + qx, py + qy) - pz)
-                vals = g_of(phi[:, None])                  # (k, points) in one pass
-                j = np.argmin(vals, axis=0)
-                d = 2 * math.pi / k
-                best = _golden_min(g_of, phi[j] - d, phi[j] + d, vals[j, np.arange(len(qx))])
-                out = np.maximum(out, -best)
-        return out
+    @staticmethod
+    def _circle_face_min(f, c, u, w, r, qx, qy, fine: bool) -> np.ndarray:
+        """min over the end circle (c, u, w, r) of -(T(p + q) - p_z) on chamfer face f."""
+        k = 256 if fine else 48
+        phi = 2 * math.pi * np.arange(k) / k
+
+        def g_of(t):
+            ct, st = np.cos(t), np.sin(t)
+            px = c[0] + r * (ct * u[0] + st * w[0])
+            py = c[1] + r * (ct * u[1] + st * w[1])
+            pz = c[2] + r * (ct * u[2] + st * w[2])
+            return -(f.value(px + qx, py + qy) - pz)
+        vals = g_of(phi[:, None])                  # (k, points) in one pass
+        j = np.argmin(vals, axis=0)
+        d = 2 * math.pi / k
+        return _golden_min(g_of, phi[j] - d, phi[j] + d, vals[j, np.arange(len(qx))])
+
+
+_BOUND_SLACK = 1e-9           # mm: the bounds above are exact; this covers their rounding
+
+
+def _where(mask: np.ndarray) -> np.ndarray | None:
+    """Indices where ``mask`` holds, None when it holds everywhere."""
+    if mask.all():
+        return None
+    return np.nonzero(mask)[0]
+
+
+def _face_top(f) -> float:
+    """The largest height T reaches on face ``f`` (mm)."""
+    if f.chamfer_of is not None:
+        return -f.chamfer_d + f.chamfer_d / f.chamfer_w * f.chamfer_w
+    return f.height
 
 
 def _candidates(vals: np.ndarray, n: int) -> list[np.ndarray]:
