@@ -92,3 +92,34 @@ def test_heightmap_against_sampled_peg_surface():
             # sampling approaches z* from below within ~ slope x spacing
             assert ref <= z[i, j] + 1e-9
             assert z[i, j] - ref < 4e-3, (x, y, z[i, j], ref)
+
+
+def test_refine_lp_is_the_exact_box_lp_scipy_solves():
+    """refine_min's cutting-plane LP (min t, t >= c_k + g_k . u, |u|_inf <= 1) is solved in
+    numpy by enumerating the arrangement's vertices; scipy's HiGHS (an independent solver)
+    must find the same optimum: equal values to 1e-12 (relative), and the numpy point must
+    attain it. Random planes at three gradient scales, few and many planes, and degenerate
+    sets (parallel and repeated planes, a flat plane)."""
+    from scipy.optimize import linprog
+
+    from arie_cli.cspace.region import box_lp_min
+
+    rng = np.random.default_rng(12)
+    cases = []
+    for _ in range(200):
+        n = int(rng.integers(3, 34))
+        scale = float(rng.choice([1e-3, 1.0, 30.0]))
+        cases.append((rng.normal(size=n) * scale, rng.normal(size=(n, 2)) * scale))
+    g = rng.normal(size=(5, 2))
+    cases.append((rng.normal(size=10), np.vstack([g, g])))                  # repeated gradients
+    cases.append((np.zeros(4), np.array([[1.0, 0.0], [2.0, 0.0], [3.0, 0.0], [0.0, 0.0]])))
+    cases.append((np.array([0.0, 0.0, 0.0]), np.zeros((3, 2))))            # flat: any point
+    for c, g in cases:
+        u, t = box_lp_min(c, g[:, 0], g[:, 1])
+        res = linprog([0, 0, 1], A_ub=np.column_stack([g, -np.ones(len(c))]), b_ub=-c,
+                      bounds=[(-1, 1), (-1, 1), (None, None)], method="highs")
+        assert res.status == 0
+        tol = 1e-12 * max(1.0, float(np.abs(c).max()), float(np.abs(g).max()))
+        assert abs(t - res.fun) <= tol
+        assert np.all(np.abs(u) <= 1.0)
+        assert abs(float(np.max(c + g @ u)) - t) <= tol

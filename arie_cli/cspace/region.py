@@ -22,11 +22,13 @@
 
 :func:`refine_min(scene, x0, scale, xtol)` -- the exact local minimum of z* near x0 (also the
 local push of the rotate-back schedule: it accepts only descending steps).
+:func:`box_lp_min(c, gx, gy)` -- its cutting-plane LP, solved exactly in numpy.
 :func:`end_below_rim(scene, layer, z)` -- the peg counts as inserted past ``layer``.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -75,15 +77,13 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
     Batched cutting planes in a shrinking trust region: each iteration evaluates z* (fine) at
     33 points of a disk of radius rho about the current point and at their +x/+y neighbours
     (one vectorised call), takes each point's plane (value, finite-difference gradient) and
-    solves the LP  min t  s.t.  t >= z_k + g_k . (x - p_k),  |x - q|_inf <= rho.  The step is
-    accepted if z* decreases; rho shrinks to twice the step (or by 4 if rejected) until it is
-    below ``xtol``. A final Nelder-Mead polish guards non-convex corners."""
-    from scipy.optimize import linprog
-
+    solves the LP  min t  s.t.  t >= z_k + g_k . (x - p_k),  |x - q|_inf <= rho
+    (:func:`box_lp_min`). The step is accepted if z* decreases; rho shrinks to twice the step
+    (or by 4 if rejected) until it is below ``xtol``."""
     q = np.asarray(x0, dtype=float)
     zq = float(fine_z(scene, q)[0])
     rho = float(scale)
-    ring = np.vstack([[0.0, 0.0], _DIRS16, 0.5 * _DIRS16[::2], 0.25 * _DIRS16[::2]])
+    ring = _REFINE_RING
     for _ in range(40):
         if rho < xtol:
             break
@@ -98,16 +98,15 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
         k0 = int(np.argmin(np.where(ok, zk, np.inf)))
         cand, zc = pts[k0], zk[k0]
         if ok.sum() >= 3:
-            # variables (x, y, t): minimise t; g.x - t <= g.p - z
-            a_ub = np.column_stack([gx[ok], gy[ok], -np.ones(ok.sum())])
-            b_ub = gx[ok] * pts[ok, 0] + gy[ok] * pts[ok, 1] - zk[ok]
-            res = linprog([0, 0, 1], A_ub=a_ub, b_ub=b_ub, method="highs",
-                          bounds=[(q[0] - rho, q[0] + rho), (q[1] - rho, q[1] + rho), (None, None)])
-            if res.status == 0:
-                xl = res.x[:2]
-                zl = float(fine_z(scene, xl)[0])
-                if zl < zc:
-                    cand, zc = xl, zl
+            # in u = (x - q) / rho on [-1, 1]^2 the plane of sample k (p_k = q + rho ring_k) is
+            # z_k - rho g_k . ring_k + rho g_k . u
+            gxo, gyo = gx[ok], gy[ok]
+            c = zk[ok] - rho * (gxo * ring[ok, 0] + gyo * ring[ok, 1])
+            u, _ = box_lp_min(c, rho * gxo, rho * gyo)
+            xl = q + rho * u
+            zl = float(fine_z(scene, xl)[0])
+            if zl < zc:
+                cand, zc = xl, zl
         if zc < zq - 1e-13:
             step = float(np.hypot(*(cand - q)))
             q, zq = np.asarray(cand, dtype=float), float(zc)
@@ -115,6 +114,66 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
         else:
             rho /= 4.0
     return q, zq
+
+
+_REFINE_RING = np.vstack([[0.0, 0.0], _DIRS16, 0.5 * _DIRS16[::2], 0.25 * _DIRS16[::2]])
+_CORNERS = np.array([[-1.0, -1.0], [1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]])
+_LP_SETS: dict[int, tuple[np.ndarray, ...]] = {}
+
+
+def _lp_index_sets(n: int) -> tuple[np.ndarray, ...]:
+    got = _LP_SETS.get(n)
+    if got is None:
+        pi, pj = np.triu_indices(n, 1)
+        tri = np.array(list(itertools.combinations(range(n), 3)), dtype=np.intp).reshape(-1, 3)
+        got = _LP_SETS[n] = (pi, pj, tri[:, 0], tri[:, 1], tri[:, 2])
+    return got
+
+
+def _envelope(c: np.ndarray, gx: np.ndarray, gy: np.ndarray, u: np.ndarray) -> np.ndarray:
+    return (c[None, :] + gx[None, :] * u[:, 0, None] + gy[None, :] * u[:, 1, None]).max(axis=1)
+
+
+def box_lp_min(c, gx, gy) -> tuple[np.ndarray, float]:
+    """``(u, t)``: the minimum t of f(u) = max_k (c_k + gx_k u_x + gy_k u_y) over the box
+    |u|_inf <= 1 and a point u where it is attained -- the LP  min t  s.t.  t >= c_k + g_k . u,
+    solved exactly (no scipy on the analysis path).
+
+    f is convex and piecewise linear, so its minimum over the box is attained at a vertex of
+    the arrangement: where three planes are equal, where two are equal on an edge of the box,
+    or at a corner. Every such point is a candidate and f is evaluated at the candidates in
+    one vectorised pass (three-plane points only where the three planes' common value is below
+    the best corner / edge value: only those can improve). Ties keep the first candidate in a
+    fixed order (corners, edges, three-plane points), so the result is deterministic."""
+    c = np.asarray(c, dtype=float)
+    gx = np.asarray(gx, dtype=float)
+    gy = np.asarray(gy, dtype=float)
+    pi, pj, ta, tb, tc = _lp_index_sets(len(c))
+    dc, dx, dy = c[pj] - c[pi], gx[pj] - gx[pi], gy[pj] - gy[pi]
+    cand = [_CORNERS]
+    with np.errstate(divide="ignore", invalid="ignore"):     # parallel planes: inf / nan, dropped
+        for s in (-1.0, 1.0):
+            cand.append(np.column_stack([np.full(len(dc), s), -(dc + dx * s) / dy]))   # on u_x = s
+            cand.append(np.column_stack([-(dc + dy * s) / dx, np.full(len(dc), s)]))   # on u_y = s
+        u = np.vstack(cand)
+        u = np.clip(u[(np.abs(u) <= 1.0 + 1e-9).all(axis=1)], -1.0, 1.0)
+        val = _envelope(c, gx, gy, u)
+        k = int(np.argmin(val))
+        best_u, best = u[k], float(val[k])
+        # three planes equal: (g_b - g_a) . u = c_a - c_b and (g_c - g_a) . u = c_a - c_c
+        a1, b1, r1 = gx[tb] - gx[ta], gy[tb] - gy[ta], c[ta] - c[tb]
+        a2, b2, r2 = gx[tc] - gx[ta], gy[tc] - gy[ta], c[ta] - c[tc]
+        det = a1 * b2 - a2 * b1
+        ux, uy = (r1 * b2 - r2 * b1) / det, (a1 * r2 - a2 * r1) / det
+        t = c[ta] + gx[ta] * ux + gy[ta] * uy
+        keep = (np.abs(ux) <= 1.0 + 1e-9) & (np.abs(uy) <= 1.0 + 1e-9) & (t < best)
+    if keep.any():
+        u3 = np.clip(np.column_stack([ux[keep], uy[keep]]), -1.0, 1.0)
+        v3 = _envelope(c, gx, gy, u3)
+        k = int(np.argmin(v3))
+        if v3[k] < best:
+            best_u, best = u3[k], float(v3[k])
+    return best_u, best
 
 
 def end_below_rim(scene: Scene, layer: int, z: float) -> bool:
