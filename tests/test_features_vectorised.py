@@ -3,6 +3,8 @@ bit for bit (the golden programs carry the last bits of the features)."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import trimesh
@@ -169,3 +171,46 @@ def test_ring_positions_match_a_dict_lookup(seed):
     want = [index.get((float(x), float(y)), -1) for x, y in pts]
     assert _positions_in(pts, ring).tolist() == want
     assert _positions_in(np.array([[-0.0, 1.0]]), np.array([[0.0, 1.0]])).tolist() == [0]
+
+
+def _plus(arm: float, width: float) -> np.ndarray:
+    a, w = arm, width / 2.0
+    return np.array([[w, -w], [a, -w], [a, w], [w, w], [w, a], [-w, a], [-w, w], [-a, w], [-a, -w],
+                     [-w, -w], [-w, -a], [w, -a]], dtype=float)
+
+
+@pytest.mark.parametrize("case", ["plus", "plus_turned", "l", "misfit"])
+def test_non_convex_clearance_prefilter_keeps_every_deciding_yaw(case):
+    """_gaps_general (vertex prefilter) against evaluating every yaw with _gap_general: the
+    same maximum, at the same yaws, with the same ties; the yaws it skips are misses."""
+    from shapely import affinity
+    from shapely.geometry import Polygon
+
+    from arie_cli import tolerances as tol
+    from arie_cli.features import pair
+
+    peg = _plus(3.0, 1.0)
+    hole = _plus(3.05, 1.1)
+    if case == "plus_turned":
+        hole = np.asarray(affinity.rotate(Polygon(hole), 17.0, origin=(0, 0)).exterior.coords)[:-1]
+    elif case == "l":
+        peg = np.array([[0, 0], [4, 0], [4, 1], [1, 1], [1, 3], [0, 3]], dtype=float) - 1.5
+        hole = np.array([[-0.05, -0.05], [4.05, -0.05], [4.05, 1.05], [1.05, 1.05], [1.05, 3.05],
+                         [-0.05, 3.05]]) - 1.5
+    elif case == "misfit":
+        hole = _plus(2.9, 1.1)                      # arms too short: no yaw fits
+    yaws = np.concatenate([np.linspace(0, 2 * math.pi, tol.CLEARANCE_YAW_SAMPLES, endpoint=False),
+                           pair._side_alignments(peg, hole)])
+    pp, hp = Polygon(peg), Polygon(hole)
+    f = lambda y: pair._gap_general(pp, hp, y)  # noqa: E731
+    full = np.array([f(y) for y in yaws])
+    fast = pair._gaps_general(peg, pp, hp, yaws, f)
+    kept = np.isfinite(fast)
+    assert np.array_equal(fast[kept], full[kept])
+    assert (full[~kept] < -1e-9).all()
+    assert fast.max() == full.max()
+    assert set(np.flatnonzero(fast >= fast.max() - 1e-7)) == set(np.flatnonzero(full >= full.max() - 1e-7))
+    if case == "misfit":
+        assert kept.all() and full.max() < 0
+    else:
+        assert full.max() > 0 and (~kept).sum() > len(yaws) // 2     # the prefilter did cut

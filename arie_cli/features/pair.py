@@ -57,6 +57,41 @@ def _gap_general(peg: Polygon, hole: Polygon, yaw: float) -> float:
     return -float(p.difference(hole).area) - 1e-9
 
 
+def _gaps_general(peg_pts: np.ndarray, peg: Polygon, hole: Polygon, yaws: np.ndarray, f) -> np.ndarray:
+    """``f`` (:func:`_gap_general`) at every yaw, evaluated in full only where it can matter.
+
+    Where the peg fits at some yaw (a gap >= 0), only the fitting yaws decide the maximum and the
+    ties within 1e-7 of it; every other yaw has f < -1e-9. A yaw can fit only if every peg vertex
+    is in the mouth -- tested for all yaws at once (numpy rotation, one vectorised point-in-polygon
+    against the mouth grown by 1e-9 mm, so rounding cannot drop a fitting yaw). The rest get
+    -inf when the fitting yaws give a gap of at least 1e-7; otherwise (no fit, or a fit too
+    tight to separate from the misses) every yaw is evaluated, as before. A non-convex mouth
+    took 4,873 shapely differences (0.8 s of the keyed shaft's compile) before.
+    """
+    import shapely
+
+    c, s = np.cos(yaws), np.sin(yaws)
+    grown = hole.buffer(1e-9)
+    shapely.prepare(grown)
+    # outermost vertices first: most yaws are ruled out by the first few
+    order = np.argsort(-np.hypot(peg_pts[:, 0], peg_pts[:, 1]), kind="stable")
+    cand = np.arange(len(yaws))
+    for k in range(0, len(order), 8):
+        if not len(cand):
+            break
+        v = peg_pts[order[k:k + 8]]
+        cc, ss = c[cand, None], s[cand, None]
+        px = cc * v[None, :, 0] - ss * v[None, :, 1]
+        py = ss * v[None, :, 0] + cc * v[None, :, 1]
+        cand = cand[shapely.intersects_xy(grown, px.ravel(), py.ravel()).reshape(px.shape).all(axis=1)]
+    gaps = np.full(len(yaws), -np.inf)
+    if len(cand):
+        gaps[cand] = [f(y) for y in yaws[cand]]
+        if gaps[cand].max() >= 1e-7:
+            return gaps
+    return np.array([f(y) for y in yaws])
+
+
 def _side_alignments(peg: np.ndarray, hole: np.ndarray, limit: int = 64) -> np.ndarray:
     """Yaws (rad, in [0, 2 pi)) turning a side of ``peg`` (k, 2) parallel to a side of
     ``hole`` (both CCW rings; only the ``limit`` longest sides of each are used)."""
@@ -66,8 +101,8 @@ def _side_alignments(peg: np.ndarray, hole: np.ndarray, limit: int = 64) -> np.n
         keep = np.argsort(-ln, kind="stable")[:limit]
         return np.arctan2(e[keep, 1], e[keep, 0])
 
-    a = (angles(hole)[None, :] - angles(peg)[:, None]).ravel()
-    return np.unique(np.round(np.mod(a, 2.0 * math.pi), 12))
+    a = np.sort(np.round(np.mod((angles(hole)[None, :] - angles(peg)[:, None]).ravel(), 2.0 * math.pi), 12))
+    return a[np.r_[True, a[1:] != a[:-1]]] if len(a) else a      # np.unique, without numpy.ma
 
 
 def section_clearance(peg: Section, hole: Section) -> tuple[float, float]:
@@ -95,7 +130,7 @@ def section_clearance(peg: Section, hole: Section) -> tuple[float, float]:
 
         def f(y):
             return _gap_general(pp, hp, y)
-        gaps = np.array([f(y) for y in yaws])
+        gaps = _gaps_general(pegp, pp, hp, yaws, f)
     # of equal maxima (symmetric shapes) take the yaw nearest 0
     wrapped = np.abs((yaws + math.pi) % (2.0 * math.pi) - math.pi)
     best_gap = float(gaps.max())
