@@ -184,3 +184,24 @@ def test_convex_partition_is_exact_fast_and_bounded():
     big = np.vstack([big, [[0.0, 0.0]]])              # a pie with a notch: non-convex
     with pytest.raises(GeometryError, match="too complex for the convex partition"):
         convex_partition(big)
+
+
+def test_approach_point_distance_transform_equals_scipys():
+    """approach_xy measures the room inside the basin with a numpy Euclidean distance
+    transform (scipy stays off the compile path); scipy.ndimage's (an independent
+    implementation) gives the same values bit for bit on random masks and a basin-like disc."""
+    import numpy as np
+    from scipy.ndimage import distance_transform_edt
+
+    from arie_cli.cspace.plan import distance_to_outside
+
+    rng = np.random.default_rng(7)
+    masks = [rng.random(tuple(rng.integers(1, 50, size=2))) < p
+             for p in (0.2, 0.6, 0.9, 0.99) for _ in range(25)]
+    yy, xx = np.mgrid[:121, :121]
+    masks.append((yy - 61) ** 2 + (xx - 48) ** 2 < 47 ** 2)
+    for m in masks:
+        if m.all():
+            continue
+        assert np.array_equal(distance_to_outside(m), distance_transform_edt(m))
+    assert np.isinf(distance_to_outside(np.ones((3, 4), dtype=bool))).all()

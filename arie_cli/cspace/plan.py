@@ -244,7 +244,6 @@ def approach_xy(entry: RegionEntry, uncertainty_mm: float) -> tuple[float, float
     axis): the first stage's coverage test (``analysis._covers``) has already accepted it.
     """
     import numpy as np
-    from scipy.ndimage import distance_transform_edt
 
     lo = entry.lowest_offset_mm
     centre = (-float(lo[0]) + 0.0, -float(lo[1]) + 0.0)
@@ -253,7 +252,7 @@ def approach_xy(entry: RegionEntry, uncertainty_mm: float) -> tuple[float, float
         return centre
     xs, ys = np.asarray(grid.xs), np.asarray(grid.ys)
     h = float(max(abs(xs[1] - xs[0]), abs(ys[1] - ys[0])))
-    inside = distance_transform_edt(np.asarray(grid.basin, dtype=bool)) * h
+    inside = distance_to_outside(np.asarray(grid.basin, dtype=bool)) * h
     ok = inside >= math.sqrt(2.0) * uncertainty_mm + 2.0 * h
     if not ok.any():
         return centre
@@ -262,6 +261,27 @@ def approach_xy(entry: RegionEntry, uncertainty_mm: float) -> tuple[float, float
     d2 = np.where(ok, (gx - sp[0]) ** 2 + (gy - sp[1]) ** 2, np.inf)
     i, j = np.unravel_index(int(np.argmin(d2)), d2.shape)
     return (round(float(xs[j]), 6) + 0.0, round(float(ys[i]), 6) + 0.0)
+
+
+def distance_to_outside(mask):
+    """Euclidean distance (in cells) of every cell of the boolean array ``mask`` to the nearest
+    False cell -- what ``scipy.ndimage.distance_transform_edt`` gives (the same values: the
+    square root of the same integer squared distance), without importing scipy on the
+    compile path; inf everywhere when no cell is False (the array's border is not outside).
+
+    Exact and separable: the distance along its row to the nearest False cell of every row k,
+    g[k, j], then d^2[i, j] = min_k (i - k)^2 + g[k, j]^2."""
+    import numpy as np
+
+    mask = np.asarray(mask, dtype=bool)
+    ny, nx = mask.shape
+    j = np.arange(nx, dtype=float)
+    left = np.maximum.accumulate(np.where(mask, -np.inf, j[None, :]), axis=1)
+    right = np.minimum.accumulate(np.where(mask, np.inf, j[None, :])[:, ::-1], axis=1)[:, ::-1]
+    g = np.minimum(j[None, :] - left, right - j[None, :])           # (ny, nx); inf: none in the row
+    di = np.arange(ny, dtype=float)
+    d2 = ((di[:, None] - di[None, :]) ** 2)[:, :, None] + (g ** 2)[None, :, :]   # (i, k, j)
+    return np.sqrt(d2.min(axis=1))
 
 
 # --------------------------------------------------------------------------------------------
@@ -301,4 +321,4 @@ def _shape(pair: PairFeatures) -> str:
 
 
 __all__ = ["InsertionPlan", "StagePlan", "RotateStep", "plan_insertion", "plan_from_result", "target_depth",
-           "approach_xy", "nonconvex_region"]
+           "approach_xy", "distance_to_outside", "nonconvex_region"]

@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import linprog, minimize
 
 from arie_cli.cspace.exact import section_curve
 from arie_cli.cspace.pieces import is_convex
@@ -47,6 +46,8 @@ def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float 
     hc = section_curve(hole)
     if peg.kind == "round" and hole.kind == "round":
         return peg.diameter_mm / 2.0 / math.cos(theta) <= hole.diameter_mm / 2.0
+    from scipy.optimize import linprog, minimize   # polygons only: a round pair never imports it
+
     pts = _stretched_points(peg, theta, axis, yaw)
     if hc.poly is None:
         f = lambda t: float(np.hypot(pts[:, 0] - t[0], pts[:, 1] - t[1]).max())  # noqa: E731
@@ -67,6 +68,7 @@ def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float 
 def _fits_nonconvex(pts: np.ndarray, hole: np.ndarray) -> bool:
     """Translation containment in a non-convex mouth: minimise the area of the stretched
     outline outside the mouth over the translation (Nelder-Mead from the aligned position)."""
+    from scipy.optimize import minimize
     from shapely.affinity import translate
     from shapely.geometry import Polygon
 
