@@ -178,6 +178,16 @@ def _vec(v, nd: int = 6) -> list[float]:
     return [_r(c, nd) for c in v]
 
 
+def _outline(points, nd: int = 6) -> list[list[float]]:
+    """``[_vec(p, nd) for p in points]`` in one pass over Python floats (an outline of a fine
+    mesh has 10^4 points; numpy scalars made it 0.09 s of an analysis)."""
+    rows = np.asarray(points, dtype=np.float64).reshape(-1, 2).tolist() if len(points) else []
+    out = []
+    for row in rows:
+        out.append([0.0 if (v := round(c, nd)) == 0 else v for c in row])
+    return out
+
+
 def _section_json(sec: Section) -> dict:
     rnd = sec.kind == "round"
     return {
@@ -186,7 +196,7 @@ def _section_json(sec: Section) -> dict:
         "vertices": None if rnd else sec.vertices,
         "circumradius_mm": _r(sec.diameter_mm / 2.0) if rnd else _r(sec.circumradius_mm),
         "inradius_mm": _r(sec.diameter_mm / 2.0) if rnd else _r(sec.inradius_mm),
-        "outline_mm": [_vec(p) for p in sec.outline],
+        "outline_mm": _outline(sec.outline),
     }
 
 
@@ -214,7 +224,7 @@ def features_json(pair: PairFeatures) -> dict:
         "chamfer_mm": _r(hole.chamfer_mm),
         "chamfer_depth_mm": _r(hole.chamfer.depth_mm if hole.chamfer else 0.0),
         "layers": [_layer_json(l) for l in hole.layers],
-        "top_outline_mm": [_vec(p) for p in hole.top_outline],
+        "top_outline_mm": _outline(hole.top_outline),
         "axis": _vec(hole.axis, 9),
         "mouth_center_mm": _vec(hole.mouth_center_mm),
         "source": hole.source,
