@@ -13,14 +13,17 @@ says "process start to files written"):
 4. one simulated crankshaft trial that inserts                           target <= 3.5 s wall
 5. with --table2: Table II, 2 tasks x 2 strategies x 50 trials, 2 workers target <= 3 min
 
-Prints a markdown table (figure, now, target, met) and the load average before and after:
-wall times on a loaded 2-core machine are waiting times as much as work.
+Prints a markdown table (figure, wall time, CPU time, target, met) and the load average before
+and after: wall times on a loaded 2-core machine are waiting times as much as work, so the CPU
+time (user + system of the measured process; of the workers too for Table II) is printed beside
+them. The targets are wall times on an idle machine.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -40,22 +43,31 @@ def _load() -> str:
     return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
-def _wall(args: list[str], runs: int, ok=(0,)) -> float:
-    """Median wall time of ``arie ARGS`` in fresh interpreters (exit codes in ``ok`` accepted)."""
-    times = []
+def _children_cpu() -> float:
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def _wall(args: list[str], runs: int, ok=(0,)) -> tuple[float, float]:
+    """Median wall time of ``arie ARGS`` in fresh interpreters (exit codes in ``ok`` accepted);
+    with the median CPU time of the same runs (a loaded machine stretches the wall
+    time, not the CPU time): (wall, CPU)."""
+    times, cpu = [], []
     for _ in range(runs):
         with tempfile.TemporaryDirectory() as out:
             full = [a.replace("{out}", out) for a in args]
+            c0 = _children_cpu()
             t0 = time.perf_counter()
             r = subprocess.run([sys.executable, "-m", "arie_cli", *full], capture_output=True, text=True,
                                cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)))
             times.append(time.perf_counter() - t0)
+            cpu.append(_children_cpu() - c0)
             if r.returncode not in ok:
                 raise SystemExit(f"arie {' '.join(full)} failed ({r.returncode}): {r.stderr.strip()}")
-    return statistics.median(times)
+    return statistics.median(times), statistics.median(cpu)
 
 
-def _trial_wall(runs: int) -> float:
+def _trial_wall(runs: int) -> tuple[float, float]:
     from arie_cli.pipeline import load_pair
     from arie_cli.sim.executor import run_trial
     from arie_cli.sim.montecarlo import draw_error
@@ -64,16 +76,19 @@ def _trial_wall(runs: int) -> float:
 
     pair = load_pair(ROOT / "parts/crankshaft/peg.step", ROOT / "parts/crankshaft/hole.step")
     strategy = strategy_for(pair)
-    walls = []
+    walls, cpus = [], []
     index = 0
     while len(walls) < runs and index < 20:
         err = draw_error(2017, index, 1.5, 0.5)
         index += 1
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         r = run_trial(strategy, SimSettings(friction=strategy.analysis.friction), err)
         if r.verdict == "inserted":                 # the issue's figure: a trial that inserts
             walls.append(time.perf_counter() - t0)
-    return statistics.median(walls) if walls else float("nan")
+            cpus.append(time.process_time() - c0)
+    if not walls:
+        return float("nan"), float("nan")
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def main() -> int:
@@ -104,15 +119,16 @@ def main() -> int:
                            ok=(0, 3)), 2.0))
     rows.append(("one simulated crankshaft trial that inserts (wall)", _trial_wall(args.runs), 3.5))
     if args.table2:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), _children_cpu()
         subprocess.run([sys.executable, str(HERE / "table2.py"), "--trials", "50", "--workers", "2"], check=True,
                        cwd=ROOT)
-        rows.append(("Table II, 2 tasks x 2 strategies x 50 trials, --workers 2", time.perf_counter() - t0, 180.0))
+        rows.append(("Table II, 2 tasks x 2 strategies x 50 trials, --workers 2",
+                     (time.perf_counter() - t0, _children_cpu() - c0), 180.0))
     print()
-    print("| figure | now (s) | target (s) | met |")
-    print("|---|---|---|---|")
-    for what, now, target in rows:
-        print(f"| {what} | {now:.2f} | <= {target:g} | {'yes' if now <= target else 'no'} |")
+    print("| figure | now, wall (s) | CPU (s) | target, wall (s) | met |")
+    print("|---|---|---|---|---|")
+    for what, (now, cpu), target in rows:
+        print(f"| {what} | {now:.2f} | {cpu:.2f} | <= {target:g} | {'yes' if now <= target else 'no'} |")
     print(f"\nload average after: {_load()}")
     return 0
 
