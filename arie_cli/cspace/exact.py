@@ -319,29 +319,31 @@ class PosedPeg:
         for k in (range(len(self._prep)) if pieces is None else pieces):
             pc, prep = self.model.pieces[k], self._prep[k]
             if pc.radius is not None:
+                # in place where a temporary is no longer needed (same operations, same bits)
                 sc0 = s0 - pc.center[0]
                 sc1 = s1 - pc.center[1]
-                wx = sc0 - q0
-                wy = sc1 - q1
+                wx = np.subtract(sc0, q0)
+                wy = np.subtract(sc1, q1)
                 lo = np.subtract(pc.z0, az)
                 lo /= d2
                 hi = np.subtract(pc.z1, az)
                 hi /= d2
                 w2 = np.multiply(wx, wx)
-                w2 += wy * wy
+                w2 += np.multiply(wy, wy, out=wy)
                 if a2 < 1e-18:
                     lo[w2 > pc.radius ** 2] = np.inf
                 else:
                     if qb is None:
                         qb = q0 * d[0] + q1 * d[1]
-                    b = sc0 * d[0] + sc1 * d[1] - qb
-                    b = np.broadcast_to(b, shape)
+                    b = np.subtract(sc0 * d[0] + sc1 * d[1], qb)
+                    if b.shape != shape:
+                        b = np.broadcast_to(b, shape)
                     w2 -= pc.radius ** 2
                     w2 *= -a2
-                    w2 += b * b                       # discriminant
+                    w2 += np.multiply(b, b, out=wx)   # discriminant
                     with np.errstate(invalid="ignore"):
                         sq = np.sqrt(w2, out=w2)      # nan where the line misses
-                    l1 = np.add(b, sq)
+                    l1 = np.add(b, sq, out=wx)
                     l1 /= -a2
                     np.maximum(lo, l1, out=lo)        # nan propagates
                     np.subtract(sq, b, out=sq)
@@ -349,9 +351,8 @@ class PosedPeg:
                     np.minimum(hi, sq, out=hi)
                 hi += 1e-12
                 with np.errstate(invalid="ignore"):
-                    miss = ~(lo <= hi)
-                lo[miss] = np.inf
-                np.minimum(best, lo, out=best)
+                    hit = np.less_equal(lo, hi, out=np.empty(shape, dtype=bool))
+                np.minimum(best, lo, out=best, where=hit)
             else:
                 e1, e2, dn, (ya, xa), (yb, xb), ymin, ymax = prep
                 # the vertical line projects to a line along e1 in the peg's XY plane: its chord
@@ -364,21 +365,28 @@ class PosedPeg:
                     y0 = np.broadcast_to((sx * c2[0] + sy * c2[1]) - (qx * c2[0] + qy * c2[1]), shape)
                 xl = np.interp(y0, ya, xa)
                 xr = np.interp(y0, yb, xb)
-                xl, xr = np.minimum(xl, xr), np.maximum(xl, xr)
-                ok = (y0 >= ymin - 1e-12) & (y0 <= ymax + 1e-12)
+                t = np.minimum(xl, xr)
+                xr = np.maximum(xl, xr, out=xr)
+                xl = t
+                ok = np.greater_equal(y0, ymin - 1e-12)
+                ok &= y0 <= ymax + 1e-12
                 if (pc.z0, pc.z1) not in slabs:
                     slabs[pc.z0, pc.z1] = (np.broadcast_to((pc.z0 - az) / d2, shape),
                                            np.broadcast_to((pc.z1 - az) / d2, shape))
                 lo, hi = slabs[pc.z0, pc.z1]
                 if dn > 1e-12:
-                    lo = np.maximum(lo, (xl - x0) / dn)
-                    hi = np.minimum(hi, (xr - x0) / dn)
+                    xl -= x0
+                    xl /= dn
+                    lo = np.maximum(lo, xl, out=xl)
+                    xr -= x0
+                    xr /= dn
+                    hi = np.minimum(hi, xr, out=xr)
+                    hi += 1e-12
                 else:
                     ok &= (x0 >= xl - 1e-12) & (x0 <= xr + 1e-12)
-                hi = hi + 1e-12
+                    hi = hi + 1e-12
                 ok &= lo <= hi
-                val = np.where(ok, lo, np.inf)
-                np.minimum(best, val, out=best)
+                np.minimum(best, lo, out=best, where=ok)
         return best
 
     def _chains(self, poly: np.ndarray):
