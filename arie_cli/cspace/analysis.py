@@ -176,7 +176,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     polygon = pair.peg.layers[0].section.kind != "round" or bore.kind != "round"
     clock = _Clock(CSPACE_ANALYSIS_MAX_S, pair.peg.source or None)
     setup = _Setup(pair, hole, bore, tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm, polygon, say,
-                   clock)
+                   clock, {})
     entries: list[RegionEntry] = []
     found: _Chain | None = None
     if len(stages) > 1 and stepped == "single":
@@ -196,7 +196,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     yaw_curve = None
     if bore.kind != "round" and chosen:
         say("(theta_z, z): depth against yaw")
-        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock)
+        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock, setup.tests)
         entries.append(e2)
     if chosen:
         say("rotate-back schedule")
@@ -228,6 +228,7 @@ class _Setup:
     polygon: bool
     say: Callable[[str], None]
     clock: "_Clock"
+    tests: dict                      # the R^3 tests done so far (see _region_test)
 
 
 class _Clock:
@@ -289,7 +290,7 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
             say(f"stage {stage}: R^3 region at tilt {o.tilt_deg:.2f} deg about {o.tilt_axis}")
             setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {o.tilt_deg:.2f} deg")
             scene = Scene(hole, peg, o)
-            test = test_region(scene, friction=friction, layer=stage)
+            test = _region_test(setup.tests, scene, friction, stage)
             e = _entry(test, o, stage)
             if found is None and e.exists and chosen:
                 e = _back_project(e, scene, chosen[-1][0], friction)
@@ -307,6 +308,19 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
                        f"the region at {t:.2f} deg is not an ARIE")
             tilt0 = found[0].tilt_deg
     return _Chain(entries, chosen, min_tilt0, tilt0, reason0)
+
+def _region_test(tests: dict, scene: Scene, friction: float, layer: int) -> RegionTest:
+    """test_region of ``scene``, done once per (peg and hole model, orientation, friction,
+    layer) in one analysis: the yaw subspace's test at its deepest yaw is usually the test of
+    the stage's own orientation (yaw 0), already done by the stage's search."""
+    o = scene.orientation
+    key = (id(scene.hole), id(scene.peg_model), o.tilt_axis, float(o.tilt_deg), float(o.yaw_deg),
+           float(friction), int(layer))
+    got = tests.get(key)
+    if got is None:
+        got = tests[key] = (scene, test_region(scene, friction=friction, layer=layer))   # the scene keeps the ids alive
+    return got[1]
+
 
 def _round_pair(pair: PairFeatures) -> bool:
     secs = [l.section for l in pair.peg.layers] + [l.section for l in pair.hole.layers]
@@ -362,8 +376,8 @@ def _back_project(e: RegionEntry, scene: Scene, prev: RegionEntry, friction: flo
                           "lies outside this stage's basin (back-projection fails)"})
 
 
-def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatures, clock: _Clock
-                  ) -> tuple[RegionEntry, YawCurve]:
+def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatures, clock: _Clock,
+                  tests: dict) -> tuple[RegionEntry, YawCurve]:
     """Depth of the stable point against yaw about the peg axis; a 2-D ARIE in (theta_z, z)
     exists where that curve has a strict minimum whose descending range covers the yaw
     uncertainty."""
@@ -398,8 +412,8 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     ymin = float(yaws[k])
     rng = (float(yaws[lo] - ymin), float(yaws[hi] - ymin))
     strict = 0 < k < len(zs) - 1 or (lo == 0) != (hi == len(zs) - 1)
-    sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, ymin))
-    t = test_region(sc, friction=friction)
+    sc = scene if ymin == o.yaw_deg else scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, ymin))
+    t = _region_test(tests, sc, friction, 0)
     covers = rng[0] <= -unc_deg and rng[1] >= unc_deg
     exists = bool(strict and covers and t.exists)
     if exists:
