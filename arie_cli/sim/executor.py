@@ -32,7 +32,7 @@ from arie_cli import tolerances as tol
 from arie_cli.errors import ProgramError
 from arie_cli.sim.scene import Scene, hole_pieces, peg_geometry
 from arie_cli.sim.settings import SimSettings
-from arie_cli.sim.wrist import Wrist, rot_wpr, wpr_of
+from arie_cli.sim.wrist import Wrist, axis_of, rot_wpr, wpr_of
 
 VERDICTS = ("inserted", "jammed", "slipped_off", "timeout", "invalid")
 FREE_GAP_MM = 0.3          # free-space motion is integrated from this distance to the part on
@@ -255,7 +255,7 @@ class Executor:
         z_target_op = self.actual_pos(step.target)[2]
         self._last_commanded = step.target
         grip_h = self.scene.grip_height_mm
-        axis_z = rot_wpr(*self.wrist.target_wpr)[2, 2]
+        axis_z = axis_of(*self.wrist.target_wpr)[2]
         z_limit_grip = z_target_op + grip_h * axis_z
         self.fast_forward_down(speed, z_limit_grip)
         self.stall_ref = None
@@ -287,14 +287,14 @@ class Executor:
         dt = self.settings.time_step_s
         prev = self._last_commanded
         for pose in poses:
-            a = np.array(self.wrist.target_wpr)
-            b = np.array(self.actual_wpr(pose))
-            span = float(np.max(np.abs(b - a)))
+            a = self.wrist.target_wpr
+            b = self.actual_wpr(pose)
+            span = max(abs(bi - ai) for ai, bi in zip(a, b))
             travel = 0.0 if prev is None else math.dist(prev.position_mm, pose.position_mm)
             duration = max(span / max(speed_deg_s, 1e-9), travel / max(v, 1e-9))
             n = max(1, int(math.ceil(duration / dt)))
             for k in range(1, n + 1):
-                self._turn_about_tcp(tuple(a + (b - a) * k / n))
+                self._turn_about_tcp(tuple(ai + (bi - ai) * k / n for ai, bi in zip(a, b)))
                 self.step()
             prev = pose
         self._last_commanded = prev
@@ -305,14 +305,14 @@ class Executor:
         point along (the floating carriage and the z servo's reference move by the grip point's
         displacement), so the turn itself does not swing O_p sideways by grip height x angle."""
         h = self.scene.grip_height_mm
-        old_axis = rot_wpr(*self.wrist.target_wpr)[:, 2]
-        new_axis = rot_wpr(*wpr)[:, 2]
-        d = h * (new_axis - old_axis)
+        old_axis = axis_of(*self.wrist.target_wpr)
+        new_axis = axis_of(*wpr)
+        d = [h * (n - o) for n, o in zip(new_axis, old_axis)]
         self.wrist.set_orientation(wpr)
-        q = self.p.getJointStates(self.scene.wrist, (0, 1), physicsClientId=self.scene.cid)
         for j in (0, 1):
             if self.wrist.floating[j]:
-                self.p.resetJointState(self.scene.wrist, j, q[j][0] + d[j], q[j][1],
+                q = self.p.getJointState(self.scene.wrist, j, physicsClientId=self.scene.cid)
+                self.p.resetJointState(self.scene.wrist, j, q[0] + d[j], q[1],
                                        physicsClientId=self.scene.cid)
             else:
                 self.wrist.target_grip[j] += d[j]

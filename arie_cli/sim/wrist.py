@@ -33,6 +33,15 @@ def rot_wpr(w_deg: float, p_deg: float, r_deg: float) -> np.ndarray:
     return rz @ ry @ rx
 
 
+def axis_of(w_deg: float, p_deg: float, r_deg: float) -> tuple[float, float, float]:
+    """The peg axis Z_p in the hole frame for a FANUC (W, P, R): the third column of
+    :func:`rot_wpr`, in plain floats (called every time step: a numpy 3x3 product per call
+    cost more than the arithmetic)."""
+    w, p, r = math.radians(w_deg), math.radians(p_deg), math.radians(r_deg)
+    cw, sw, cp, sp, cr, sr = math.cos(w), math.sin(w), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
+    return (cr * sp * cw + sr * sw, sr * sp * cw - cr * sw, cp * cw)
+
+
 def wpr_of(rot: np.ndarray) -> tuple[float, float, float]:
     """Inverse of :func:`rot_wpr`: (W, P, R) in degrees (|P| < 90)."""
     p = math.asin(max(-1.0, min(1.0, -rot[2, 0])))
@@ -76,6 +85,7 @@ class Wrist:
         self.force_cap_n = 0.0
         self.z_ref = 0.0
         self.push_n = 0.0             # the z servo's last downward force, N
+        self._motors: list[tuple | None] = [None] * 6   # each joint's solver motor as last set
 
     # -- kinematics -------------------------------------------------------------------------
     def grip_of(self, op_mm, wpr_deg) -> np.ndarray:
@@ -135,34 +145,48 @@ class Wrist:
     def joint_positions(self) -> list[float]:
         return [st[0] for st in self.p.getJointStates(self.body, range(6), physicsClientId=self.cid)]
 
+    def _motor(self, j: int, setting: tuple) -> None:
+        """Set joint ``j``'s solver motor (``("free",)``: off, so that explicit torques drive the
+        joint; ``("hold", target)``: a position motor) unless it already is so: Bullet keeps a
+        motor's setting from step to step (only a joint torque lasts one step), and the calls
+        were a tenth of a trial's time."""
+        if self._motors[j] == setting:
+            return
+        p = self.p
+        if setting[0] == "free":
+            p.setJointMotorControl2(self.body, j, p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0,
+                                    physicsClientId=self.cid)
+        else:
+            p.setJointMotorControl2(self.body, j, p.POSITION_CONTROL, targetPosition=setting[1],
+                                    force=POSITION_FORCE_N * FORCE_SCALE, positionGain=HOLD_GAIN,
+                                    velocityGain=1.0, physicsClientId=self.cid)
+        self._motors[j] = setting
+
     def apply(self) -> None:
         p, b, cid = self.p, self.body, self.cid
-        big = POSITION_FORCE_N * FORCE_SCALE
         damping = tol.SIM_FLOAT_DAMPING_N_S_MM * FORCE_SCALE
-        vxy = [st[1] for st in p.getJointStates(b, (0, 1), physicsClientId=cid)]
+        js = p.getJointStates(b, range(6), physicsClientId=cid)
+        joints: list[int] = []          # the joints driven by an explicit torque this step
+        torques: list[float] = []
         for j in (0, 1):
             if self.floating[j]:
                 # soft float: no stiffness, viscous damping only (a floating robot axis is not
                 # an ice puck: without it one touch sends the 2 kg carriage sliding for mm)
-                p.setJointMotorControl2(b, j, p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0,
-                                        physicsClientId=cid)
-                p.setJointMotorControl2(b, j, p.TORQUE_CONTROL, force=-damping * vxy[j],
-                                        physicsClientId=cid)
+                self._motor(j, ("free",))
+                joints.append(j)
+                torques.append(-damping * js[j][1])
             else:
-                p.setJointMotorControl2(b, j, p.POSITION_CONTROL, targetPosition=float(self.target_grip[j]),
-                                        force=big, positionGain=HOLD_GAIN, velocityGain=1.0,
-                                        physicsClientId=cid)
+                self._motor(j, ("hold", float(self.target_grip[j])))
         weight = self.scene.moving_mass_kg * GRAVITY_MM_S2
         if self.z_mode == "force":
-            p.setJointMotorControl2(b, 2, p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0,
-                                    physicsClientId=cid)
-            p.setJointMotorControl2(b, 2, p.TORQUE_CONTROL, force=-self.push_force_n * FORCE_SCALE + weight,
-                                    physicsClientId=cid)
+            self._motor(2, ("free",))
+            joints.append(2)
+            torques.append(-self.push_force_n * FORCE_SCALE + weight)
         elif self.z_mode == "velocity":
             # explicit force-capped position servo on a reference moving down at the push speed
             # (a solver velocity motor is a hard constraint that pushes through soft contacts);
             # the reference never runs further ahead than the cap allows (no wind-up)
-            z, vz = p.getJointState(b, 2, physicsClientId=cid)[:2]
+            z, vz = js[2][:2]
             dt = self.scene.settings.time_step_s
             m = self.scene.moving_mass_kg
             kp, kd = m * SERVO_KP / dt ** 2, m * SERVO_KD / dt
@@ -172,13 +196,11 @@ class Wrist:
             f = kp * (self.z_ref - z) + kd * (-self.push_speed_mm_s - vz)
             f = max(-cap, min(cap, f))
             self.push_n = -f / FORCE_SCALE
-            p.setJointMotorControl2(b, 2, p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0,
-                                    physicsClientId=cid)
-            p.setJointMotorControl2(b, 2, p.TORQUE_CONTROL, force=f + weight, physicsClientId=cid)
+            self._motor(2, ("free",))
+            joints.append(2)
+            torques.append(f + weight)
         else:
-            p.setJointMotorControl2(b, 2, p.POSITION_CONTROL, targetPosition=float(self.target_grip[2]),
-                                    force=big, positionGain=HOLD_GAIN, velocityGain=1.0,
-                                    physicsClientId=cid)
+            self._motor(2, ("hold", float(self.target_grip[2])))
         # orientation: explicit torque on each revolute joint (a solver position motor is a hard
         # constraint and rotates the peg through the hole wall). Rigid wrist: a stiff PD servo.
         # Compliant grip: a torsional spring (grip_stiffness) about the commanded orientation,
@@ -192,24 +214,22 @@ class Wrist:
             kp = s.grip_stiffness_nmm_rad * TORQUE_SCALE_NMM
             kd = 2.0 * math.sqrt(kp * inertia)
         cap = self.torque_cap * TORQUE_SCALE_NMM
-        js = p.getJointStates(b, (3, 4, 5), physicsClientId=cid)
-        for j, q, st in zip((3, 4, 5), self.joint_angles(self.target_wpr), js):
-            tau = kp * (q - st[0]) - kd * st[1]
-            tau = max(-cap, min(cap, tau))
-            p.setJointMotorControl2(b, j, p.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0,
-                                    physicsClientId=cid)
-            p.setJointMotorControl2(b, j, p.TORQUE_CONTROL, force=tau, physicsClientId=cid)
+        for j, q in zip((3, 4, 5), self.joint_angles(self.target_wpr)):
+            tau = kp * (q - js[j][0]) - kd * js[j][1]
+            self._motor(j, ("free",))
+            joints.append(j)
+            torques.append(max(-cap, min(cap, tau)))
+        p.setJointMotorControlArray(b, joints, p.TORQUE_CONTROL, forces=torques, physicsClientId=cid)
 
     def state(self) -> WristState:
         p, cid = self.p, self.cid
         js = p.getJointStates(self.body, range(6), physicsClientId=cid)
-        q = [s[0] for s in js]
-        wpr = (math.degrees(q[5]), math.degrees(q[4]), math.degrees(q[3]))
-        rot = rot_wpr(*wpr)
-        axis = rot[:, 2]
-        op = np.array(q[:3]) - self.scene.grip_height_mm * axis
-        tilt = math.degrees(math.acos(max(-1.0, min(1.0, axis[2]))))
-        f = np.zeros(3)
+        wpr = (math.degrees(js[5][0]), math.degrees(js[4][0]), math.degrees(js[3][0]))
+        ax, ay, az = axis_of(*wpr)
+        h = self.scene.grip_height_mm
+        op = (js[0][0] - h * ax, js[1][0] - h * ay, js[2][0] - h * az)
+        tilt = math.degrees(math.acos(max(-1.0, min(1.0, az))))
+        fx = fy = fz = 0.0
         pen = 0.0
         for c in p.getContactPoints(self.scene.wrist, self.scene.hole, physicsClientId=cid):
             fn = c[9]
@@ -217,10 +237,13 @@ class Wrist:
                 # normal on B (hole) points toward A (peg); Bullet reports the friction impulses
                 # along its directions as applied to B, so they act on the peg with - (measured:
                 # a peg pushed +x while sliding reports +x friction)
-                f += fn * np.asarray(c[7]) - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
+                n, f1, d1, f2, d2 = c[7], c[10], c[11], c[12], c[13]
+                fx += fn * n[0] - f1 * d1[0] - f2 * d2[0]
+                fy += fn * n[1] - f1 * d1[1] - f2 * d2[1]
+                fz += fn * n[2] - f1 * d1[2] - f2 * d2[2]
             pen = max(pen, -c[8])
-        f /= FORCE_SCALE
+        f = (fx / FORCE_SCALE, fy / FORCE_SCALE, fz / FORCE_SCALE)
         r_end = max([c[0] for c in self.scene.geom.cylinders] + [0.0])
-        low = op[2] - r_end * math.sqrt(max(0.0, 1.0 - axis[2] ** 2))
-        return WristState(tuple(float(x) for x in op), wpr, tilt, float(js[2][1]),
-                          tuple(float(x) for x in f), float(np.linalg.norm(f)), float(pen), float(low))
+        low = op[2] - r_end * math.sqrt(max(0.0, 1.0 - az ** 2))
+        return WristState(op, wpr, tilt, float(js[2][1]), f, math.sqrt(f[0] ** 2 + f[1] ** 2 + f[2] ** 2),
+                          float(pen), float(low))
