@@ -112,7 +112,15 @@ class Scene:
             many = len(corners) > 24              # a ring with tessellated arcs: corners suffice
             per = (2 if many else 24) if fine else (1 if many else 6)
             nxt = np.append(corners[1:], 1.0)
-            extra = [c + (n - c) * np.arange(1, per) / per for c, n in zip(corners, nxt)]
+            span = nxt - corners                  # each edge's share of the perimeter
+            if many:
+                # ... for its short edges; a long edge among them (a keyway's side) is sampled
+                # at the mean spacing of the others, so that a contact along it is bracketed
+                # (the vertical may meet the peg along a part of the edge shorter than it)
+                n_e = np.maximum(per, np.ceil(span * len(corners) * per - 1e-9)).astype(int)
+            else:
+                n_e = np.full(len(corners), per)
+            extra = [c + (n - c) * np.arange(1, k) / k for c, n, k in zip(corners, nxt, n_e)]
             s = np.sort(np.concatenate([corners] + extra))
         cx, cy = curve.point(s)
         curve.cache[key] = (s, cx, cy)
@@ -254,12 +262,14 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
               m: int = 17) -> np.ndarray:
     """Refine the ``ncand`` best local minima of sampled ``vals`` (samples x points) of a
     periodic function f(t) (period 1, samples at ``s``) by repeated resampling of the bracket
-    [t - dt, t + dt] around each candidate with ``m`` points (factor (m-1)/2 per level)."""
+    [t - dt, t + dt] around each candidate with ``m`` points (factor (m-1)/2 per level).
+    A point with fewer finite sampled minima fills its slots with the first samples' brackets
+    (the sort order): they catch a contact narrower than the sample spacing next to a
+    polygon's first corner, so they stay."""
     n, g = vals.shape
     prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
     masked = np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
     order = np.argsort(masked, axis=0, kind="stable")[:ncand]          # (c, g)
-    cols = np.arange(g)
     best = vals.min(axis=0)
     t = s[order]                                                          # (c, g)
     lo = s[(order - 1) % n] - (order == 0)
@@ -273,7 +283,6 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
         t = np.take_along_axis(tt, k[None], axis=0)[0]
         best = np.minimum(best, np.take_along_axis(v, k[None], axis=0)[0].min(axis=0))
         dt = dt * 2.0 / (m - 1)
-    del cols
     return best
 
 
