@@ -130,6 +130,7 @@ class Executor:
         # a long program (a stepped shaft pushed 40 mm at 2 mm/s) gets twice its nominal time
         self.max_time_s = max(settings.max_time_s, 2.0 * nominal_duration_s(strategy) + 5.0)
         self.stall_ref: tuple[float, float] | None = None   # (t, z) of the last progress
+        self._carry: list[tuple[int, float]] | None = None   # (joint, mm/s) the robot carries next step
         self._last_commanded: ir.Pose | None = None   # the program's last commanded pose
         self.pen_tol_mm = settings.penetration_tol_mm if settings.penetration_tol_mm is not None \
             else max(tol.SIM_PENETRATION_TOL_MM, tol.SIM_TRIAL_PENETRATION_FRACTION * pair.clearance_mm / 2.0)
@@ -144,7 +145,12 @@ class Executor:
     # -- stepping ---------------------------------------------------------------------------
     def step(self) -> None:
         self.wrist.apply()
+        carry, self._carry = self._carry, None
+        if carry:
+            self._add_velocity(carry, 1.0)
         self.p.stepSimulation(physicsClientId=self.scene.cid)
+        if carry:
+            self._add_velocity(carry, -1.0)
         self.n_steps += 1
         self.t += self.settings.time_step_s
         if self.n_steps % self.settings.record_every == 0:
@@ -300,22 +306,36 @@ class Executor:
         self._last_commanded = prev
         self.stall_ref = None
 
+    def _add_velocity(self, carry: list[tuple[int, float]], sign: float) -> None:
+        cid, body = self.scene.cid, self.scene.wrist
+        for j, u in carry:
+            q, v = self.p.getJointState(body, j, physicsClientId=cid)[:2]
+            self.p.resetJointState(body, j, q, v + sign * u, physicsClientId=cid)
+
     def _turn_about_tcp(self, wpr) -> None:
         """Command a new orientation about O_p, the program's TCP: the robot carries the grip
         point along (the floating carriage and the z servo's reference move by the grip point's
-        displacement), so the turn itself does not swing O_p sideways by grip height x angle."""
+        displacement), so the turn itself does not swing O_p sideways by grip height x angle.
+
+        A floating axis is carried by a velocity, not moved: during the next step it moves at
+        its own velocity plus displacement / dt, so the contact solver sees the motion and
+        stops it at a wall, and the added velocity is taken off again after the step (the float
+        damps the carriage's motion relative to the robot). Setting the carriage's position
+        instead put the peg up to displacement deep into a wall it was pressed against, and the
+        solver's push-out made it chatter between the walls at a 2 ms step (24 um transients
+        against 2 um carried: crankshaft trial 3)."""
         h = self.scene.grip_height_mm
         old_axis = axis_of(*self.wrist.target_wpr)
         new_axis = axis_of(*wpr)
         d = [h * (n - o) for n, o in zip(new_axis, old_axis)]
         self.wrist.set_orientation(wpr)
+        carry = []
         for j in (0, 1):
             if self.wrist.floating[j]:
-                q = self.p.getJointState(self.scene.wrist, j, physicsClientId=self.scene.cid)
-                self.p.resetJointState(self.scene.wrist, j, q[0] + d[j], q[1],
-                                       physicsClientId=self.scene.cid)
+                carry.append((j, d[j] / self.settings.time_step_s))
             else:
                 self.wrist.target_grip[j] += d[j]
+        self._carry = carry or None
         if self.wrist.z_mode == "velocity":
             self.wrist.z_ref += d[2]
         else:
