@@ -442,7 +442,7 @@ def _stable_z(scene: Scene, centre: np.ndarray, _base) -> float:
     if not np.isfinite(z).all():
         return -np.inf
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
-    _, zq = refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=1e-6)
+    _, zq = refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=1e-6, planes=False)
     return zq
 
 
@@ -465,7 +465,7 @@ def _rotate_back(clock: _Clock, hole: HoleModel, peg: PegModel, first: RegionEnt
             clock.check(f"rotate-back, {n} steps")
             t = theta - i * step
             sc = Scene(hole, peg, Orientation(axis, t, first.yaw_deg))
-            qr, zr = refine_min(sc, q, 0.02, xtol=CSPACE_ROTATE_BACK_XTOL_MM)   # accepts only descending steps
+            qr, zr = refine_min(sc, q, 0.02, xtol=CSPACE_ROTATE_BACK_XTOL_MM, planes=False)   # only descending steps
             tilts.append(t)
             if end_below_rim(sc, last_layer, zr):
                 inserted_at = t

@@ -70,8 +70,8 @@ def fine_z(scene: Scene, pts: np.ndarray) -> np.ndarray:
     return scene.zstar(pts[:, 0], pts[:, 1], fine=True)
 
 
-def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_REFINE_XTOL_MM
-               ) -> tuple[np.ndarray, float]:
+def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_REFINE_XTOL_MM,
+               planes: bool = True) -> tuple[np.ndarray, float]:
     """Local minimum of the exact z* near ``x0`` (a vertex of the C-surface).
 
     Batched cutting planes in a shrinking trust region: each iteration evaluates z* (fine) at
@@ -79,7 +79,13 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
     (one vectorised call), takes each point's plane (value, finite-difference gradient) and
     solves the LP  min t  s.t.  t >= z_k + g_k . (x - p_k),  |x - q|_inf <= rho
     (:func:`box_lp_min`). The step is accepted if z* decreases; rho shrinks to twice the step
-    (or by 4 if rejected) until it is below ``xtol``."""
+    (or by 4 if rejected) until it is below ``xtol``.
+
+    ``planes=False``: the same trust-region search on the 33 points alone (no gradients, no
+    LP; a third of the evaluations per iteration) -- for the callers that need a descent to a
+    local minimum to ``xtol`` but not the vertex to 1e-7 mm: the rotate-back's local push and
+    the depth of the yaw sweep. On the part library the planes' point wins about one
+    iteration in six; the pattern alone reaches the same minima within ``xtol``."""
     q = np.asarray(x0, dtype=float)
     zq = float(fine_z(scene, q)[0])
     rho = float(scale)
@@ -88,16 +94,19 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
         if rho < xtol:
             break
         pts = q + rho * ring
-        eps = max(1e-3 * rho, 2e-6)
-        allp = np.vstack([pts, pts + [eps, 0.0], pts + [0.0, eps]])
-        z = fine_z(scene, allp)
         n = len(pts)
-        with np.errstate(invalid="ignore"):      # inf - inf where no probe touches: nan, not ok
-            zk, gx, gy = z[:n], (z[n:2 * n] - z[:n]) / eps, (z[2 * n:] - z[:n]) / eps
-        ok = np.isfinite(zk) & np.isfinite(gx) & np.isfinite(gy)
+        if planes:
+            eps = max(1e-3 * rho, 2e-6)
+            z = fine_z(scene, np.vstack([pts, pts + [eps, 0.0], pts + [0.0, eps]]))
+            with np.errstate(invalid="ignore"):      # inf - inf where no probe touches: nan, not ok
+                zk, gx, gy = z[:n], (z[n:2 * n] - z[:n]) / eps, (z[2 * n:] - z[:n]) / eps
+            ok = np.isfinite(zk) & np.isfinite(gx) & np.isfinite(gy)
+        else:
+            zk = fine_z(scene, pts)
+            ok = np.isfinite(zk)
         k0 = int(np.argmin(np.where(ok, zk, np.inf)))
         cand, zc = pts[k0], zk[k0]
-        if ok.sum() >= 3:
+        if planes and ok.sum() >= 3:
             # in u = (x - q) / rho on [-1, 1]^2 the plane of sample k (p_k = q + rho ring_k) is
             # z_k - rho g_k . ring_k + rho g_k . u
             gxo, gyo = gx[ok], gy[ok]
