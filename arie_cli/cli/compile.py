@@ -45,19 +45,20 @@ def compile_cmd(
     """Compile a peg-hole pair into FANUC TP (.ls), KAREL (.kl) and JSON programs."""
     import sys
 
-    from rich.console import Console
-
     from arie_cli.compiler import compile_pair, parse_targets
     from arie_cli.manifest import manifest_lines
     from arie_cli.options import DesignOptions
 
     opts = DesignOptions(tilt_deg=tilt, tilt_axis=tilt_axis, friction=friction, uncertainty_deg=uncertainty_deg,
                          uncertainty_mm=uncertainty_mm, units=units, peg_end=peg_end)
-    err = Console(stderr=True, highlight=False)
-    show = sys.stderr.isatty()
+    progress = None
+    if sys.stderr.isatty():             # progress lines for a person; rich only then (its import costs)
+        from rich.console import Console
+
+        err = Console(stderr=True, highlight=False)
+        progress = lambda m: err.print(f"[dim]{m}[/dim]")  # noqa: E731
     result = compile_pair(peg, hole, options=opts, out_dir=out_dir, name=name, targets=parse_targets(targets),
-                          cell_path=cell, force=force, date=date,
-                          progress=(lambda m: err.print(f"[dim]{m}[/dim]")) if show else None)
+                          cell_path=cell, force=force, date=date, progress=progress)
     for p in result.paths:
         print(p)
     # the manifest follows the file list, on stderr: stdout stays one written path a line
