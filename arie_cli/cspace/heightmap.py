@@ -129,42 +129,133 @@ class Scene:
     def _curve_min(self, curve: Curve, qx: np.ndarray, qy: np.ndarray, fine: bool,
                    cap: np.ndarray | None = None) -> np.ndarray:
         """min over the curve of B(c - q) for every query point q (exact where it is below
-        ``cap``, the value under which it matters; pieces whose lowest point is above the cap
-        and above the best sample of the lower pieces everywhere are left out)."""
+        ``cap``, the value under which it matters). A piece is evaluated only at the points q
+        where its shadow (a disc bounds it) can meet the curve moved by -q, where its lowest
+        point is below the cap and below the best sample of the lower pieces; elsewhere it
+        adds nothing to the minimum (a point no piece reaches keeps +inf)."""
+        out = np.full(qx.shape, np.inf)
+        reach = self._reach(curve, qx, qy)                    # (pieces, points)
+        live = np.nonzero(reach.any(axis=0))[0]
+        if not len(live):
+            return out
         s, cx, cy = self._samples(curve, fine)
-        out = np.empty(qx.shape)
+        qx, qy, reach = qx[live], qy[live], reach[:, live]
+        cap = None if cap is None else cap[live]
+        res = np.empty(len(live))
         step = max(1, _CHUNK_ELEMS // len(s))
         low = self._piece_low
-        order = np.argsort(low, kind="stable")
+        order = [int(k) for k in np.argsort(low, kind="stable")]
         for a in range(0, len(qx), step):
             px, py = qx[a:a + step], qy[a:a + step]
-            pieces = [int(order[0])]
-            vals = self.peg.lower_sep(cx[:, None], cy[:, None], px[None, :], py[None, :], pieces)
-            for k in order[1:]:
-                bound = vals.min(axis=0)
+            vals = np.full((len(s), len(px)), np.inf)
+            use: list[tuple[list[int], np.ndarray | None]] = []   # (pieces, their columns)
+            for k in order:
+                cols = reach[k, a:a + step].copy()
                 if cap is not None:
-                    bound = np.minimum(bound, cap[a:a + step] + _BOUND_SLACK)
-                if low[k] >= bound.max():
-                    break                         # the pieces are in order of their lowest point
-                pieces.append(int(k))
-                np.minimum(vals, self.peg.lower_sep(cx[:, None], cy[:, None], px[None, :],
-                                                    py[None, :], [int(k)]), out=vals)
-            if len(pieces) == len(order):
-                pieces = None
+                    cols &= low[k] < cap[a:a + step] + _BOUND_SLACK
+                if use:
+                    # the pieces are in order of their lowest point; one whose lowest point is
+                    # above every point's best sample so far is left out for the whole block
+                    bound = vals.min(axis=0)
+                    if cap is not None:
+                        bound = np.minimum(bound, cap[a:a + step] + _BOUND_SLACK)
+                    if low[k] >= bound.max():
+                        break
+                if not cols.any():
+                    continue
+                idx = None if cols.all() else np.nonzero(cols)[0]
+                _min_into(vals, idx, self.peg.lower_sep(
+                    cx[:, None], cy[:, None], px[None, :] if idx is None else px[None, idx],
+                    py[None, :] if idx is None else py[None, idx], [k]))
+                if idx is None and use and use[-1][1] is None:
+                    use[-1][0].append(k)              # all columns: one call for them
+                else:
+                    use.append(([k], idx))
 
-            def f(t, px=px, py=py, pieces=pieces):
+            def f(t, px=px, py=py, use=use):
                 x, y = curve.point(t)
-                return self.peg.lower_sep(x, y, px, py, pieces)
+                if len(use) == 1 and use[0][1] is None:
+                    return self.peg.lower_sep(x, y, px, py, use[0][0])
+                v = np.full(np.shape(t), np.inf)
+                for pieces, idx in use:
+                    if idx is None:
+                        _min_into(v, None, self.peg.lower_sep(x, y, px, py, pieces))
+                    else:
+                        _min_into(v, idx, self.peg.lower_sep(x[..., idx], y[..., idx], px[idx],
+                                                             py[idx], pieces))
+                return v
             if not fine:
                 best = vals.min(axis=0)
                 for j in _candidates(vals, 2):
                     lo = s[(j - 1) % len(s)] - (j == 0)
                     hi = s[(j + 1) % len(s)] + (j == len(s) - 1)
                     best = _golden_min(f, lo, hi, best)
-                out[a:a + step] = best
+                res[a:a + step] = best
             else:
-                out[a:a + step] = _zoom_min(f, s, vals, 4)
+                res[a:a + step] = _zoom_min(f, s, vals, 4)
+        out[live] = res
         return out
+
+    @cached_property
+    def _shadows(self) -> tuple[np.ndarray, np.ndarray]:
+        """Discs (centres (pieces, 2) relative to O_p, radii) holding each piece's vertical
+        shadow: a vertical line outside a piece's disc misses the piece."""
+        rot = self.peg.rot
+        centres, radii = [], []
+        for pc in self.peg_model.pieces:
+            if pc.radius is None:
+                v = np.vstack([np.column_stack([pc.poly, np.full(len(pc.poly), z)])
+                               for z in (pc.z0, pc.z1)]) @ rot[:2].T
+                c = v.mean(axis=0)
+                r = float(np.hypot(*(v - c).T).max())
+            else:
+                e = np.array([[pc.center[0], pc.center[1], z] for z in (pc.z0, pc.z1)]) @ rot[:2].T
+                c = e.mean(axis=0)
+                r = 0.5 * float(np.hypot(*(e[1] - e[0]))) + pc.radius
+            centres.append(c)
+            radii.append(r * (1.0 + 1e-9) + 1e-6)
+        return np.array(centres), np.array(radii)
+
+    @cached_property
+    def _axes(self) -> list[tuple[int, tuple[np.ndarray, np.ndarray, float]]]:
+        """(piece, projected end centres relative to O_p, radius) of each cylinder."""
+        rot = self.peg.rot
+        out = []
+        for k, pc in enumerate(self.peg_model.pieces):
+            if pc.radius is not None:
+                e = np.array([[pc.center[0], pc.center[1], z] for z in (pc.z0, pc.z1)]) @ rot[:2].T
+                out.append((k, (e[0], e[1], pc.radius)))
+        return out
+
+    def _reach(self, curve: Curve, qx: np.ndarray, qy: np.ndarray) -> np.ndarray:
+        """(pieces, points) bool: may piece k meet the curve moved by -q (its shadow disc comes
+        within its radius of the curve)? False only where it certainly does not."""
+        centres, radii = self._shadows
+        px = centres[:, 0, None] + qx[None, :]
+        py = centres[:, 1, None] + qy[None, :]
+        rad = radii[:, None]
+        if curve.poly is None:
+            d = np.hypot(px - curve.center[0], py - curve.center[1])
+            out = np.abs(d - curve.radius) <= rad
+            # a cylinder's shadow lies within its radius of its projected axis: the circle
+            # meets that capsule only if its radius is between the axis' nearest distance
+            # from the centre minus r and its farthest plus r
+            for k, (e0, e1, r) in self._axes:
+                ax, ay = e0[0] + qx - curve.center[0], e0[1] + qy - curve.center[1]
+                bx, by = e1[0] + qx - curve.center[0], e1[1] + qy - curve.center[1]
+                ux, uy = e1[0] - e0[0], e1[1] - e0[1]
+                uu = ux * ux + uy * uy
+                t = np.clip(-(ax * ux + ay * uy) / uu, 0.0, 1.0) if uu > 0 else 0.0
+                dmin = np.hypot(ax + t * ux, ay + t * uy)
+                dmax = np.maximum(np.hypot(ax, ay), np.hypot(bx, by))
+                slack = r * 1e-9 + 1e-6
+                out[k] &= (dmin - r - slack <= curve.radius) & (curve.radius <= dmax + r + slack)
+            return out
+        if curve._geom[3]:                     # convex: |mitred offset| <= the distance
+            return np.abs(curve.dist_out(px, py)) <= rad
+        r_in, r_out = _ring_bounds(curve)
+        d = np.hypot(px - curve.center[0], py - curve.center[1])
+        return (d <= r_out + rad) & (d >= r_in - rad)
 
     def _extreme_terms(self, qx: np.ndarray, qy: np.ndarray, fine: bool,
                        out: np.ndarray) -> None:
@@ -231,6 +322,28 @@ class Scene:
 
 
 _BOUND_SLACK = 1e-9           # mm: the bounds above are exact; this covers their rounding
+
+
+def _min_into(dst: np.ndarray, idx: np.ndarray | None, v: np.ndarray) -> None:
+    """dst = min(dst, v) on the columns ``idx`` of dst's last axis (all when None)."""
+    if idx is None:
+        np.minimum(dst, v, out=dst)
+    else:
+        dst[..., idx] = np.minimum(dst[..., idx], v)
+
+
+def _ring_bounds(curve: Curve) -> tuple[float, float]:
+    """Smallest and largest distance from the curve's centre to its polygon (mm)."""
+    key = ("ring_bounds",)
+    if key not in curve.cache:
+        p = curve.poly
+        c = np.asarray(curve.center, dtype=float)
+        e = np.roll(p, -1, axis=0) - p
+        t = np.clip(np.einsum("ij,ij->i", c - p, e) / np.einsum("ij,ij->i", e, e), 0.0, 1.0)
+        r_in = float(np.hypot(*(p + t[:, None] * e - c).T).min())
+        r_out = float(np.hypot(*(p - c).T).max())
+        curve.cache[key] = (r_in * (1.0 - 1e-9) - 1e-9, r_out * (1.0 + 1e-9) + 1e-9)
+    return curve.cache[key]
 
 
 def _where(mask: np.ndarray) -> np.ndarray | None:
