@@ -33,6 +33,10 @@ from arie_cli.tolerances import (
 
 _ND = 6          # decimals in JSON (mm: 1 nm; deg: 1e-6)
 _MAX_TILT_TRY_DEG = RANGES["tilt_deg"].hi    # the largest tilt Algorithm 1 tries (= the --tilt bound)
+# The yaw sweep orders depths: each is searched to _YAW_XTOL_MM (its z within ~1e-4 mm; on the
+# library adjacent samples differ by 4e-3 mm or more) and searched again to _YAW_FINE_XTOL_MM
+# wherever two depths the decision compares are within _YAW_TIE_MM of each other.
+_YAW_XTOL_MM, _YAW_FINE_XTOL_MM, _YAW_TIE_MM = 1e-4, 1e-6, 2e-3
 
 
 def _r(x: float | None, nd: int = _ND):
@@ -385,23 +389,48 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     n = max([s.vertices or 0 for s in (pair.peg.layers[0].section, pair.hole.section)] + [1])
     period = 360.0 / n if n >= 3 else 360.0
     yaws = np.linspace(-period / 2, period / 2, CSPACE_YAW_SAMPLES)
-    zs = []
-    base = np.array(scene.peg.lowest_point()[:2])
-    for y in yaws:
-        clock.check("the (theta_z, z) subspace")
-        sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, float(y)))
-        zs.append(_stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), base))
-    zs = np.array(zs)
+    depth: dict[float, tuple[float, bool]] = {}      # yaw -> (z, searched to the fine xtol)
+
+    def at(y: float, fine: bool = False) -> float:
+        got = depth.get(y)
+        if got is None or (fine and not got[1]):
+            clock.check("the (theta_z, z) subspace")
+            sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, y))
+            xtol = _YAW_FINE_XTOL_MM if fine else _YAW_XTOL_MM
+            got = depth[y] = (_stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), xtol), fine)
+        return got[0]
+
+    def settle(ys: list[float]) -> None:
+        """Search again, finely, every depth within _YAW_TIE_MM of a neighbour (in yaw order),
+        and the lowest depths if several are within _YAW_TIE_MM of the lowest: the comparisons
+        below then decide on settled values."""
+        for _ in range(len(ys)):
+            z = np.array([at(y) for y in ys])
+            close = np.zeros(len(ys), dtype=bool)
+            near = np.abs(np.diff(z)) < _YAW_TIE_MM
+            close[:-1] |= near
+            close[1:] |= near
+            lowest = z < z.min() + _YAW_TIE_MM
+            if lowest.sum() > 1:
+                close |= lowest
+            todo = [y for y, c in zip(ys, close) if c and not depth[y][1]]
+            if not todo:
+                return
+            for y in todo:
+                at(y, fine=True)
+
+    first = [float(y) for y in yaws]
+    settle(first)
+    zs = np.array([at(y) for y in first])
     k0 = int(np.argmin(zs))                   # resample the sharp minimum (Fig. 6's V) finely
     dy = yaws[1] - yaws[0]
     extra = [yaws[k0] + f * dy for f in (-0.75, -0.5, -0.25, -0.1, 0.1, 0.25, 0.5, 0.75)
              if yaws[0] < yaws[k0] + f * dy < yaws[-1]]
-    for y in extra:
-        sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, float(y)))
-        zs = np.append(zs, _stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), base))
     yaws = np.append(yaws, extra)
     order = np.argsort(yaws, kind="stable")
-    yaws, zs = yaws[order], zs[order]
+    yaws = yaws[order]
+    settle([float(y) for y in yaws])
+    zs = np.array([at(float(y)) for y in yaws])
     k = int(np.argmin(zs))
     lo = k
     while lo > 0 and zs[lo - 1] > zs[lo]:
@@ -432,8 +461,8 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     return e, YawCurve(tuple(float(y) for y in yaws), tuple(float(z) for z in zs))
 
 
-def _stable_z(scene: Scene, centre: np.ndarray, _base) -> float:
-    """Lowest z* near the hole (coarse grid + exact refinement), mm."""
+def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> float:
+    """Lowest z* near the hole (coarse grid + exact refinement to ``xtol``), mm."""
     hw = scene.hole.mouth.rmax * 1.2
     xs = centre[0] + np.linspace(-hw, hw, 41)
     ys = centre[1] + np.linspace(-hw, hw, 41)
@@ -442,7 +471,7 @@ def _stable_z(scene: Scene, centre: np.ndarray, _base) -> float:
     if not np.isfinite(z).all():
         return -np.inf
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
-    _, zq = refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=1e-6, planes=False)
+    _, zq = refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
     return zq
 
 
