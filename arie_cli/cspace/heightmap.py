@@ -287,7 +287,18 @@ class Scene:
             n = np.linalg.norm(g)
             low = c - r * (g[0] * u + g[1] * w) / n if n > 1e-15 else c
             for f, top in zip(faces, tops):
-                sel = _where(top - low[2] + _BOUND_SLACK > out)
+                keep = top - low[2] + _BOUND_SLACK > out
+                if f.chamfer_of is not None:
+                    # the circle's points are within r (horizontally) of its centre and the
+                    # offset distance is 1-Lipschitz: T on them is at most the chamfer's height
+                    # at the centre's distance + r, and -inf if that distance is beyond the
+                    # chamfer's band by more than r
+                    dc = f.chamfer_of.dist_out(c[0] + qx, c[1] + qy)
+                    k_ch = f.chamfer_d / f.chamfer_w
+                    t_max = np.minimum(top, -f.chamfer_d + k_ch * (dc + r))
+                    keep &= (dc + r + _BOUND_SLACK >= 0.0) & (dc - r - _BOUND_SLACK <= f.chamfer_w)
+                    keep &= t_max - low[2] + _BOUND_SLACK * (1.0 + k_ch) > out
+                sel = _where(keep)
                 if sel is None:
                     sx, sy = qx, qy
                 elif not len(sel):
