@@ -85,3 +85,31 @@ def test_polygon_peg_in_round_bore_touches_the_circle_with_its_corners(n, r_peg,
     assert max(reach) <= r_hole + 1e-4                      # nothing of the peg outside the bore
     touching = [r for r in reach if r >= r_hole - 1e-4]
     assert len(touching) >= 3, sorted(reach, reverse=True)[:4]
+
+
+def test_largest_inset_is_the_lp_scipy_solves():
+    """fits' convex-mouth test is the LP max s s.t. n_i . t + s <= b_i, solved in numpy by the
+    three-side vertices (tilt.largest_inset); scipy's HiGHS (an independent solver) gives the
+    same optimum to 1e-12 on random convex mouths and outlines, squares included (parallel
+    sides: the maximisers form a segment)."""
+    import numpy as np
+    from scipy.optimize import linprog
+
+    from arie_cli.cspace.tilt import largest_inset
+
+    rng = np.random.default_rng(5)
+    mouths = [np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]) * 7.14,
+              np.array([[2.0, -1.0], [2.0, 1.0], [-2.0, 1.0], [-2.0, -1.0]])]
+    while len(mouths) < 120:
+        ang = np.sort(rng.uniform(0.0, 2.0 * np.pi, int(rng.integers(3, 30))))
+        if np.diff(np.r_[ang, ang[0] + 2.0 * np.pi]).max() < 0.9 * np.pi:    # a closed convex mouth
+            mouths.append(np.column_stack([np.cos(ang), np.sin(ang)]) * rng.uniform(1.0, 10.0))
+    for poly in mouths:
+        e = np.roll(poly, -1, axis=0) - poly
+        n = np.column_stack([e[:, 1], -e[:, 0]]) / np.linalg.norm(e, axis=1)[:, None]
+        pts = rng.normal(size=(int(rng.integers(3, 20)), 2)) * rng.uniform(0.1, 3.0)
+        b = np.einsum("ij,ij->i", n, poly) - (pts @ n.T).max(axis=0)
+        res = linprog(c=[0, 0, -1], A_ub=np.column_stack([n, np.ones(len(n))]), b_ub=b,
+                      bounds=[(None, None), (None, None), (None, None)], method="highs")
+        assert res.status == 0
+        assert largest_inset(n, b) == pytest.approx(-res.fun, abs=1e-12)

@@ -3,13 +3,15 @@
 * :func:`min_tilt_deg(peg_section, hole_section, tilt_axis="x", yaw_deg=0.0) -> float` -- the
   smallest tilt at which the peg's horizontal section (its section stretched by 1/cos(theta)
   across the tilt axis) no longer fits through the mouth, i.e. the three-point contact exists.
-  Round in round: exactly acos(r / R). Polygons: a 2-D LP (convex polygon hole) or the minimum
-  enclosing circle (round hole), bisected in theta to 1e-7 deg.
+  Round in round: exactly acos(r / R). Polygons: a 2-D LP (convex polygon hole, solved in numpy:
+  :func:`largest_inset`) or the minimum enclosing circle (round hole), bisected in theta to
+  1e-7 deg.
 * :func:`choose_tilt(min_tilt, friction, uncertainty_deg) -> (tilt_deg, reason)`.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -46,10 +48,10 @@ def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float 
     hc = section_curve(hole)
     if peg.kind == "round" and hole.kind == "round":
         return peg.diameter_mm / 2.0 / math.cos(theta) <= hole.diameter_mm / 2.0
-    from scipy.optimize import linprog, minimize   # polygons only: a round pair never imports it
-
     pts = _stretched_points(peg, theta, axis, yaw)
     if hc.poly is None:
+        from scipy.optimize import minimize   # a polygon peg in a round hole only
+
         f = lambda t: float(np.hypot(pts[:, 0] - t[0], pts[:, 1] - t[1]).max())  # noqa: E731
         r = minimize(f, pts.mean(axis=0), method="Nelder-Mead",
                      options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
@@ -60,9 +62,34 @@ def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float 
     e = np.roll(p, -1, axis=0) - p
     n = np.column_stack([e[:, 1], -e[:, 0]]) / np.linalg.norm(e, axis=1)[:, None]
     b = np.einsum("ij,ij->i", n, p) - (pts @ n.T).max(axis=0)
-    res = linprog(c=[0, 0, -1], A_ub=np.column_stack([n, np.ones(len(n))]), b_ub=b,
-                  bounds=[(None, None), (None, None), (None, 1.0)], method="highs")
-    return bool(res.status == 0 and -res.fun >= 0.0)
+    return largest_inset(n, b) >= 0.0
+
+
+def largest_inset(n: np.ndarray, b: np.ndarray) -> float:
+    """max over translations t of min_i (b_i - n_i . t): how far (mm) the peg's outline, moved
+    by the best t, stays inside every side of a convex mouth with unit outward normals ``n``
+    and offsets ``b`` (>= 0: it fits) -- the LP  max s  s.t.  n_i . t + s <= b_i, in numpy.
+
+    The normals of a closed convex polygon span every direction, so the concave piecewise
+    linear min_i(b_i - n_i . t) is bounded and its maximum is attained where three sides are
+    active (with two parallel sides active the maximisers form a segment ending where a third
+    becomes active): every three sides' equal-value point is a candidate, in one vectorised
+    pass."""
+    n = np.asarray(n, dtype=float)
+    b = np.asarray(b, dtype=float)
+    k = len(b)
+    ia, ib, ic = (np.array(ix, dtype=np.intp) for ix in zip(*itertools.combinations(range(k), 3)))
+    # b_a - n_a . t = b_b - n_b . t = b_c - n_c . t
+    a1, b1, r1 = n[ia, 0] - n[ib, 0], n[ia, 1] - n[ib, 1], b[ia] - b[ib]
+    a2, b2, r2 = n[ia, 0] - n[ic, 0], n[ia, 1] - n[ic, 1], b[ia] - b[ic]
+    det = a1 * b2 - a2 * b1
+    ok = np.abs(det) > 1e-12
+    if not ok.any():
+        raise GeometryError("the mouth's outline has fewer than three side directions")
+    tx = (r1[ok] * b2[ok] - r2[ok] * b1[ok]) / det[ok]
+    ty = (a1[ok] * r2[ok] - a2[ok] * r1[ok]) / det[ok]
+    inset = (b[None, :] - n[None, :, 0] * tx[:, None] - n[None, :, 1] * ty[:, None]).min(axis=1)
+    return float(inset.max())
 
 
 def _fits_nonconvex(pts: np.ndarray, hole: np.ndarray) -> bool:
