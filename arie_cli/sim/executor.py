@@ -130,7 +130,6 @@ class Executor:
         # a long program (a stepped shaft pushed 40 mm at 2 mm/s) gets twice its nominal time
         self.max_time_s = max(settings.max_time_s, 2.0 * nominal_duration_s(strategy) + 5.0)
         self.stall_ref: tuple[float, float] | None = None   # (t, z) of the last progress
-        self._carry: list[tuple[int, float]] | None = None   # (joint, mm/s) the robot carries next step
         self._last_commanded: ir.Pose | None = None   # the program's last commanded pose
         self.pen_tol_mm = settings.penetration_tol_mm if settings.penetration_tol_mm is not None \
             else max(tol.SIM_PENETRATION_TOL_MM, tol.SIM_TRIAL_PENETRATION_FRACTION * pair.clearance_mm / 2.0)
@@ -145,12 +144,7 @@ class Executor:
     # -- stepping ---------------------------------------------------------------------------
     def step(self) -> None:
         self.wrist.apply()
-        carry, self._carry = self._carry, None
-        if carry:
-            self._add_velocity(carry, 1.0)
         self.p.stepSimulation(physicsClientId=self.scene.cid)
-        if carry:
-            self._add_velocity(carry, -1.0)
         self.n_steps += 1
         self.t += self.settings.time_step_s
         if self.n_steps % self.settings.record_every == 0:
@@ -306,36 +300,30 @@ class Executor:
         self._last_commanded = prev
         self.stall_ref = None
 
-    def _add_velocity(self, carry: list[tuple[int, float]], sign: float) -> None:
-        cid, body = self.scene.cid, self.scene.wrist
-        for j, u in carry:
-            q, v = self.p.getJointState(body, j, physicsClientId=cid)[:2]
-            self.p.resetJointState(body, j, q, v + sign * u, physicsClientId=cid)
-
     def _turn_about_tcp(self, wpr) -> None:
         """Command a new orientation about O_p, the program's TCP: the robot carries the grip
         point along (the floating carriage and the z servo's reference move by the grip point's
         displacement), so the turn itself does not swing O_p sideways by grip height x angle.
 
-        A floating axis is carried by a velocity, not moved: during the next step it moves at
-        its own velocity plus displacement / dt, so the contact solver sees the motion and
-        stops it at a wall, and the added velocity is taken off again after the step (the float
-        damps the carriage's motion relative to the robot). Setting the carriage's position
-        instead put the peg up to displacement deep into a wall it was pressed against, and the
-        solver's push-out made it chatter between the walls at a 2 ms step (24 um transients
-        against 2 um carried: crankshaft trial 3)."""
+        The floating carriage is moved (its position set), not carried by a velocity. A velocity
+        carry is stopped by friction where the input shaft's 29.5 mm shoulder rests on the top
+        face, and the float (no stiffness) never makes the lost carry up: input-shaft ARIE trials
+        0-3 then jammed 1.7 mm off the axis (measured; they insert with the position carry).
+        Setting the position sinks the peg up to the displacement into a wall it is pressed
+        against (4-5 um transients at 1 ms; at a 2 ms step the push-out chatters between the
+        walls, 17-27 um against the 25 um invalid limit) -- which is what keeps the step at 1 ms."""
         h = self.scene.grip_height_mm
         old_axis = axis_of(*self.wrist.target_wpr)
         new_axis = axis_of(*wpr)
         d = [h * (n - o) for n, o in zip(new_axis, old_axis)]
         self.wrist.set_orientation(wpr)
-        carry = []
         for j in (0, 1):
             if self.wrist.floating[j]:
-                carry.append((j, d[j] / self.settings.time_step_s))
+                q = self.p.getJointState(self.scene.wrist, j, physicsClientId=self.scene.cid)
+                self.p.resetJointState(self.scene.wrist, j, q[0] + d[j], q[1],
+                                       physicsClientId=self.scene.cid)
             else:
                 self.wrist.target_grip[j] += d[j]
-        self._carry = carry or None
         if self.wrist.z_mode == "velocity":
             self.wrist.z_ref += d[2]
         else:
