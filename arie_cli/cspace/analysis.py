@@ -34,8 +34,8 @@ from arie_cli.tolerances import (
 _ND = 6          # decimals in JSON (mm: 1 nm; deg: 1e-6)
 _MAX_TILT_TRY_DEG = RANGES["tilt_deg"].hi    # the largest tilt Algorithm 1 tries (= the --tilt bound)
 # The yaw sweep orders depths: each is searched to _YAW_XTOL_MM (its z within ~1e-4 mm; on the
-# library adjacent samples differ by 4e-3 mm or more) and searched again to _YAW_FINE_XTOL_MM
-# wherever two depths the decision compares are within _YAW_TIE_MM of each other.
+# library adjacent samples differ by 4e-3 mm or more), and that search goes on to
+# _YAW_FINE_XTOL_MM wherever two depths the decision compares are within _YAW_TIE_MM.
 _YAW_XTOL_MM, _YAW_FINE_XTOL_MM, _YAW_TIE_MM = 1e-4, 1e-6, 2e-3
 
 
@@ -389,15 +389,22 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     n = max([s.vertices or 0 for s in (pair.peg.layers[0].section, pair.hole.section)] + [1])
     period = 360.0 / n if n >= 3 else 360.0
     yaws = np.linspace(-period / 2, period / 2, CSPACE_YAW_SAMPLES)
-    depth: dict[float, tuple[float, bool]] = {}      # yaw -> (z, searched to the fine xtol)
+    depth: dict[float, tuple[float, bool, np.ndarray | None, Scene]] = {}   # yaw -> (z, fine, O_p xy, scene)
 
     def at(y: float, fine: bool = False) -> float:
         got = depth.get(y)
-        if got is None or (fine and not got[1]):
+        if got is None:
             clock.check("the (theta_z, z) subspace")
             sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, y))
-            xtol = _YAW_FINE_XTOL_MM if fine else _YAW_XTOL_MM
-            got = depth[y] = (_stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), xtol), fine)
+            q, z = _stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), _YAW_XTOL_MM)
+            got = depth[y] = (z, False, q, sc)
+        if fine and not got[1]:
+            # the bracket's search goes on from where it stopped (rho < _YAW_XTOL_MM there)
+            z, q, sc = got[0], got[2], got[3]
+            if q is not None:
+                clock.check("the (theta_z, z) subspace")
+                q, z = refine_min(sc, q, 4.0 * _YAW_XTOL_MM, xtol=_YAW_FINE_XTOL_MM, planes=False)
+            got = depth[y] = (z, True, q, sc)
         return got[0]
 
     def settle(ys: list[float]) -> None:
@@ -461,18 +468,18 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     return e, YawCurve(tuple(float(y) for y in yaws), tuple(float(z) for z in zs))
 
 
-def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> float:
-    """Lowest z* near the hole (coarse grid + exact refinement to ``xtol``), mm."""
+def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> tuple[np.ndarray | None, float]:
+    """Lowest z* near the hole (coarse grid + exact refinement to ``xtol``): (O_p xy, z), mm;
+    (None, -inf) where the peg falls through somewhere in the window."""
     hw = scene.hole.mouth.rmax * 1.2
     xs = centre[0] + np.linspace(-hw, hw, 41)
     ys = centre[1] + np.linspace(-hw, hw, 41)
     gx, gy = np.meshgrid(xs, ys)
     z = scene.zstar(gx, gy)
     if not np.isfinite(z).all():
-        return -np.inf
+        return None, -np.inf
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
-    _, zq = refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
-    return zq
+    return refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
 
 
 def _rotate_back(clock: _Clock, hole: HoleModel, peg: PegModel, first: RegionEntry, last: RegionEntry,
