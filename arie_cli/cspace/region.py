@@ -417,9 +417,10 @@ def _capture_radius(scene: Scene, grid: HeightGrid, stuck: np.ndarray, lo_off, f
             mid = 0.5 * (lo_r[sel] + hi_r[sel])
             qx = np.cos(ang[sel]) * mid - lo_off[0]
             qy = np.sin(ang[sel]) * mid - lo_off[1]
-            z0 = scene.zstar(qx, qy)
-            zp = scene.zstar(qx[:, None] + eps * _DIRS16[None, :, 0],
-                             qy[:, None] + eps * _DIRS16[None, :, 1])
+            # the start and its 16 probes in one call (z* is pointwise: the same values)
+            zz = scene.zstar(np.concatenate([qx[:, None], qx[:, None] + eps * _DIRS16[None, :, 0]], axis=1),
+                             np.concatenate([qy[:, None], qy[:, None] + eps * _DIRS16[None, :, 1]], axis=1))
+            z0, zp = zz[:, 0], zz[:, 1:]
             kd = np.argmin(zp, axis=1)[:, None]                 # the way down; its normals
             zl = np.take_along_axis(zp, (kd + 4) % 16, axis=1)[:, 0]
             zr = np.take_along_axis(zp, (kd - 4) % 16, axis=1)[:, 0]
