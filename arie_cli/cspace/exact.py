@@ -88,9 +88,16 @@ class Curve:
             a = 2.0 * math.pi * s
             return self.center[0] + self.radius * np.cos(a), self.center[1] + self.radius * np.sin(a)
         cum, dcum, px, py, dx, dy = self._segments
-        i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(px) - 1)
-        t = (s - cum[i]) / dcum[i]
-        return px[i] + t * dx[i], py[i] + t * dy[i]
+        i = np.minimum(np.searchsorted(cum, s, side="right") - 1, len(px) - 1)   # s >= cum[0]
+        t = s - np.take(cum, i)
+        t /= np.take(dcum, i)
+        x = np.take(dx, i)
+        x *= t
+        x += np.take(px, i)
+        y = np.take(dy, i)
+        y *= t
+        y += np.take(py, i)
+        return x, y
 
     @cached_property
     def _segments(self):
@@ -145,6 +152,11 @@ def _points_in_polygon(x: np.ndarray, y: np.ndarray, p: np.ndarray) -> np.ndarra
     shapely.prepare(poly)
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     return shapely.intersects_xy(poly, x.ravel(), y.ravel()).reshape(x.shape)
+
+
+def _full(a: np.ndarray, shape: tuple) -> np.ndarray:
+    """``a`` broadcast to ``shape`` (itself when it has that shape already)."""
+    return a if a.shape == shape else np.broadcast_to(a, shape)
 
 
 def _increasing(y: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -361,8 +373,8 @@ class PosedPeg:
                 if x0 is None:
                     c1 = (ex[0] * e1[0] + ex[1] * e1[1], ey[0] * e1[0] + ey[1] * e1[1])
                     c2 = (ex[0] * e2[0] + ex[1] * e2[1], ey[0] * e2[0] + ey[1] * e2[1])
-                    x0 = np.broadcast_to((sx * c1[0] + sy * c1[1]) - (qx * c1[0] + qy * c1[1]), shape)
-                    y0 = np.broadcast_to((sx * c2[0] + sy * c2[1]) - (qx * c2[0] + qy * c2[1]), shape)
+                    x0 = _full((sx * c1[0] + sy * c1[1]) - (qx * c1[0] + qy * c1[1]), shape)
+                    y0 = _full((sx * c2[0] + sy * c2[1]) - (qx * c2[0] + qy * c2[1]), shape)
                 xl = np.interp(y0, ya, xa)
                 xr = np.interp(y0, yb, xb)
                 t = np.minimum(xl, xr)
@@ -371,8 +383,8 @@ class PosedPeg:
                 ok = np.greater_equal(y0, ymin - 1e-12)
                 ok &= y0 <= ymax + 1e-12
                 if (pc.z0, pc.z1) not in slabs:
-                    slabs[pc.z0, pc.z1] = (np.broadcast_to((pc.z0 - az) / d2, shape),
-                                           np.broadcast_to((pc.z1 - az) / d2, shape))
+                    slabs[pc.z0, pc.z1] = (_full((pc.z0 - az) / d2, shape),
+                                           _full((pc.z1 - az) / d2, shape))
                 lo, hi = slabs[pc.z0, pc.z1]
                 if dn > 1e-12:
                     xl -= x0

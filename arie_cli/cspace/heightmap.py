@@ -164,9 +164,25 @@ class Scene:
                 if not cols.any():
                     continue
                 idx = None if cols.all() else np.nonzero(cols)[0]
-                _min_into(vals, idx, self.peg.lower_sep(
-                    cx[:, None], cy[:, None], px[None, :] if idx is None else px[None, idx],
-                    py[None, :] if idx is None else py[None, idx], [k]))
+                kx, ky = (px, py) if idx is None else (px[idx], py[idx])
+                # the samples the piece can reach from some of these points: within its shadow
+                # disc's radius of the box its centre spans over them
+                cen, rad = self._shadows[0][k], self._shadows[1][k]
+                gx = np.maximum(np.maximum(cen[0] + kx.min() - cx, cx - cen[0] - kx.max()), 0.0)
+                gy = np.maximum(np.maximum(cen[1] + ky.min() - cy, cy - cen[1] - ky.max()), 0.0)
+                rows = gx * gx + gy * gy <= rad * rad
+                if rows.all():
+                    _min_into(vals, idx, self.peg.lower_sep(cx[:, None], cy[:, None], kx[None, :],
+                                                            ky[None, :], [k]))
+                elif rows.any():
+                    rows = np.nonzero(rows)[0]
+                    v = self.peg.lower_sep(cx[rows, None], cy[rows, None], kx[None, :],
+                                           ky[None, :], [k])
+                    if idx is None:
+                        vals[rows] = np.minimum(vals[rows], v)
+                    else:
+                        sub = np.ix_(rows, idx)
+                        vals[sub] = np.minimum(vals[sub], v)
                 if idx is None and use and use[-1][1] is None:
                     use[-1][0].append(k)              # all columns: one call for them
                 else:
