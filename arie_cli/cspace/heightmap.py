@@ -286,16 +286,23 @@ class Scene:
             for a in range(0, len(qx), step):             # all corners at once, per block
                 ob = out[a:a + step]
                 for f, top in zip(faces, tops):
-                    # the corners that can exceed out at some point of the block (the others
+                    # the (corner, point) pairs where the corner can exceed out (the others
                     # give at most out there: leaving them out does not change the maximum)
-                    use = top - pts[:, 2] + _BOUND_SLACK > ob.min()
-                    if not use.any():
+                    pair = top - pts[:, 2, None] + _BOUND_SLACK > ob[None, :]
+                    n_pair = int(np.count_nonzero(pair))
+                    if not n_pair:
                         continue
-                    pu = pts[use]
-                    px = pu[:, 0, None] + qx[None, a:a + step]
-                    py = pu[:, 1, None] + qy[None, a:a + step]
-                    v = (f.value(px, py) - pu[:, 2, None]).max(axis=0)
-                    np.maximum(ob, v, out=ob)
+                    if n_pair > pair.size // 2:           # most pairs: the dense product
+                        use = pair.any(axis=1)
+                        pu = pts[use]
+                        px = pu[:, 0, None] + qx[None, a:a + step]
+                        py = pu[:, 1, None] + qy[None, a:a + step]
+                        v = (f.value(px, py) - pu[:, 2, None]).max(axis=0)
+                        np.maximum(ob, v, out=ob)
+                    else:
+                        ci, qi = np.nonzero(pair)
+                        v = f.value(pts[ci, 0] + qx[a + qi], pts[ci, 1] + qy[a + qi]) - pts[ci, 2]
+                        np.maximum.at(ob, qi, v)
         for idx, (c, u, w, r) in enumerate(circles):
             if idx % 2 == 1 and not self._use_top_circles:
                 continue                      # a top end circle can never be the first contact
