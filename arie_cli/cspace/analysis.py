@@ -179,8 +179,9 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     stages = _stages(pair)
     polygon = pair.peg.layers[0].section.kind != "round" or bore.kind != "round"
     clock = _Clock(CSPACE_ANALYSIS_MAX_S, pair.peg.source or None)
-    setup = _Setup(pair, hole, bore, tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm, polygon, say,
-                   clock, {})
+    peg = PegModel.from_features(pair.peg)   # the whole peg (upper layers follow the lower): built once
+    setup = _Setup(pair, hole, peg, bore, tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm, polygon,
+                   say, clock, {})
     entries: list[RegionEntry] = []
     found: _Chain | None = None
     if len(stages) > 1 and stepped == "single":
@@ -205,7 +206,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     if chosen:
         say("rotate-back schedule")
         last = chosen[-1]
-        rb = _rotate_back(clock, hole, PegModel.from_features(pair.peg),
+        rb = _rotate_back(clock, hole, peg,
                           chosen[0][0], last[0], friction, pair, stages[-1])
     else:
         rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
@@ -223,6 +224,7 @@ class _Setup:
 
     pair: PairFeatures
     hole: HoleModel
+    peg: PegModel                    # the whole peg
     bore: object                     # the bore's Section
     tilt_deg: float | None           # forced tilt, or None (chosen)
     tilt_axis: str
@@ -284,7 +286,7 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
                         "rim, the layers below it in the bore)")
         if stage == stages[0]:
             min_tilt0, reason0, tilt0 = mt, why, t
-        peg = PegModel.from_features(pair.peg)   # the whole peg: upper layers follow the lower
+        peg = setup.peg
         found = None
         yaw_free = bore.kind == "round" and sec.kind != "round"
         n_sides = sec.vertices or len(sec.outline) or 0
