@@ -315,6 +315,7 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
             tilt0 = found[0].tilt_deg
     return _Chain(entries, chosen, min_tilt0, tilt0, reason0)
 
+
 def _region_test(tests: dict, scene: Scene, friction: float, layer: int) -> RegionTest:
     """test_region of ``scene``, done once per (peg and hole model, orientation, friction,
     layer) in one analysis: the yaw subspace's test at its deepest yaw is usually the test of
@@ -416,7 +417,8 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
         for _ in range(len(ys)):
             z = np.array([at(y) for y in ys])
             close = np.zeros(len(ys), dtype=bool)
-            near = np.abs(np.diff(z)) < _YAW_TIE_MM
+            with np.errstate(invalid="ignore"):      # -inf (falls through) beside -inf: nan, not near
+                near = np.abs(np.diff(z)) < _YAW_TIE_MM
             close[:-1] |= near
             close[1:] |= near
             lowest = z < z.min() + _YAW_TIE_MM
