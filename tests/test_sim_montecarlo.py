@@ -80,7 +80,7 @@ def test_rotation_turns_about_the_tcp_and_lasts_as_long_as_the_move():
         t0 = ex.t
         ex._rotate([ir.Pose.from_tilt(0.0, 0.0, 27.0, "x", 0.0, 0.0)], 5.0, 20.0)
         assert ex.t - t0 == pytest.approx(max(10.0 / 5.0, 3.0 / 2.0), abs=2e-3)
-        for _ in range(500):              # the compliant grip's lag (0.2 mm at O_p) settles
+        for _ in range(round(0.5 / ex.settings.time_step_s)):   # the compliant grip's lag (0.2 mm at O_p) settles
             ex.step()
         st = ex.wrist.state()
         assert abs(st.op_mm[0]) < 0.01 and abs(st.op_mm[1]) < 0.01

@@ -28,14 +28,20 @@ def _scene(pair, settings, segments=None):
                  settings)
 
 
-def _push(scene, wrist, steps, speed=2.0, cap=5.0):
+def _steps(scene, seconds: float) -> int:
+    """Time steps in ``seconds`` of simulated time (the checks are in time, whatever the step)."""
+    return round(seconds / scene.settings.time_step_s)
+
+
+def _push(scene, wrist, seconds, speed=2.0, cap=5.0):
     wrist.set_float(True, True)
     wrist.push_velocity(speed, cap)
     worst = 0.0
-    for _ in range(steps):
+    every = _steps(scene, 0.02)                   # penetration sampled every 20 ms
+    for k in range(_steps(scene, seconds)):
         wrist.apply()
         scene.p.stepSimulation(physicsClientId=scene.cid)
-        worst = max(worst, wrist.state().penetration_mm) if _ % 20 == 0 else worst
+        worst = max(worst, wrist.state().penetration_mm) if k % every == 0 else worst
     return wrist.state(), worst
 
 
@@ -52,7 +58,7 @@ def test_rigid_tilt_stops_at_whitney_depth(theta_deg, segments, iterations):
         w = Wrist(sc)
         # start free (lowest point at half the wedge depth), tilted about X_h, on the bore axis
         w.reset((0.0, 0.0, -0.5 * depth + D_PEG / 2 * math.sin(th)), (theta_deg, 0.0, 0.0))
-        st, worst = _push(sc, w, 1000, speed=5.0, cap=2.0)
+        st, worst = _push(sc, w, 1.0, speed=5.0, cap=2.0)
     assert st.tilt_deg == pytest.approx(theta_deg, abs=1e-3)          # held rigidly
     assert -st.lowest_z_mm == pytest.approx(depth, abs=0.1)
     assert max(worst, st.penetration_mm) < 0.002
@@ -65,7 +71,7 @@ def test_aligned_peg_inserts():
     with _scene(pair, s) as sc:
         w = Wrist(sc)
         w.reset((0.0, 0.0, 0.2), (0.0, 0.0, 0.0))
-        st, worst = _push(sc, w, 1200, speed=10.0)
+        st, worst = _push(sc, w, 1.2, speed=10.0)
     assert st.op_mm[2] < -10.0                        # 10 mm/s for ~1.2 s: well inside
     assert st.tilt_deg < 1e-3
     assert worst < 0.002
@@ -77,7 +83,7 @@ def test_offset_peg_without_chamfer_stays_on_the_top_face():
     with _scene(pair, s) as sc:
         w = Wrist(sc)
         w.reset((0.0, 0.3, 0.1), (0.0, 0.0, 0.0))
-        st, worst = _push(sc, w, 800)
+        st, worst = _push(sc, w, 0.8)
     assert st.op_mm[2] == pytest.approx(0.0, abs=0.002)   # resting on the top face
     assert st.op_mm[1] == pytest.approx(0.3, abs=0.01)    # nothing pushed it sideways
     assert st.force_mag_n == pytest.approx(5.0, rel=0.05)  # the whole cap on the face
@@ -90,7 +96,7 @@ def test_offset_peg_with_chamfer_inserts():
     with _scene(pair, s) as sc:
         w = Wrist(sc)
         w.reset((0.0, 0.3, 0.1), (0.0, 0.0, 0.0))
-        st, worst = _push(sc, w, 1500, speed=5.0)
+        st, worst = _push(sc, w, 1.5, speed=5.0)
     assert st.op_mm[2] < -3.0
     assert abs(st.op_mm[1]) < 0.03                          # centred by the chamfer
     assert worst < 0.002
@@ -103,12 +109,12 @@ def test_push_force_is_the_cap_and_friction_is_mu():
     with _scene(pair, s) as sc:
         w = Wrist(sc)
         w.reset((0.0, 12.0, 0.01), (0.0, 0.0, 0.0))
-        st, _ = _push(sc, w, 700, cap=5.0)
+        st, _ = _push(sc, w, 0.7, cap=5.0)
         assert st.force_n[2] == pytest.approx(5.0, rel=0.01)
         p = sc.p
         x0 = st.op_mm[0]
         for lateral_n, moves in ((0.3, False), (0.8, True)):
-            for _ in range(100):
+            for _ in range(_steps(sc, 0.1)):
                 w.apply()
                 p.setJointMotorControl2(sc.wrist, 0, p.TORQUE_CONTROL, force=lateral_n * 1000.0,
                                         physicsClientId=sc.cid)
@@ -147,6 +153,6 @@ def test_valley_slide_agrees_with_the_analysis(mu, tilt, slides):
     with _scene(pair, s) as sc:
         w = Wrist(sc)
         w.reset((0.0, y0, z0 + 0.01), (tilt, 0.0, 0.0))
-        st, _ = _push(sc, w, 2000, speed=2.0, cap=20.0)
+        st, _ = _push(sc, w, 2.0, speed=2.0, cap=20.0)
     reached = math.hypot(st.op_mm[0] - sx, st.op_mm[1] - sy) < 0.1
     assert reached is slides, (st.op_mm, res.stable_point_mm)
