@@ -1,7 +1,9 @@
 """Benchmark of `arie simulate` (run on demand: ``python tests/benchmarks/bench_sim.py``).
 
 1. One trial of the crankshaft task (parts/crankshaft STEP pair, ARIE program, default
-   settings) -- wall time per trial (target: <= 10 s).
+   settings, seed 2017 as in run_all.py) -- wall and CPU time of the first trials that insert
+   (issue 12's target: <= 3.5 s wall), with the load average (a loaded 2-core machine's wall
+   time is waiting as much as work; the CPU time is the fairer figure).
 2. The issue's acceptance run: a round pair with 0.06 mm clearance that the project has never
    seen (11.94 mm peg, 12.00 mm through bore 15 mm deep, no chamfer), 20 trials per strategy at
    the default uncertainty, ``--workers 2`` (targets: ARIE >= 19/20, intuitive at least 4 fewer,
@@ -11,6 +13,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -20,7 +23,14 @@ if str(ROOT) not in sys.path:          # run from a checkout without installing
     sys.path.insert(0, str(ROOT))
 
 
-def one_crankshaft_trial() -> None:
+TRIAL_TARGET_S = 3.5
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def one_crankshaft_trial(runs: int = 2) -> None:
     from arie_cli.pipeline import load_pair
     from arie_cli.sim.executor import run_trial
     from arie_cli.sim.montecarlo import draw_error
@@ -29,13 +39,20 @@ def one_crankshaft_trial() -> None:
 
     pair = load_pair(ROOT / "parts/crankshaft/peg.step", ROOT / "parts/crankshaft/hole.step")
     strategy = strategy_for(pair)
-    for index in (0, 1):
-        err = draw_error(0, index, 1.5, 0.5)
-        t0 = time.perf_counter()
+    print(f"load average before: {_load()} ({os.cpu_count()} cores)", flush=True)
+    inserted = 0
+    for index in range(20):
+        if inserted >= runs:
+            break
+        err = draw_error(2017, index, 1.5, 0.5)
+        t0, c0 = time.perf_counter(), time.process_time()
         r = run_trial(strategy, SimSettings(friction=strategy.analysis.friction), err)
-        wall = time.perf_counter() - t0
-        print(f"crankshaft trial {index}: {r.verdict:<11} simulated {r.time_s:5.2f} s, "
-              f"wall {wall:5.1f} s ({wall / r.time_s:.2f} s per simulated s)", flush=True)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        inserted += r.verdict == "inserted"
+        print(f"crankshaft trial {index}: {r.verdict:<11} simulated {r.time_s:5.2f} s, wall {wall:5.2f} s, "
+              f"CPU {cpu:5.2f} s ({wall / r.time_s:.2f} s per simulated s; target <= {TRIAL_TARGET_S} s wall "
+              f"for a trial that inserts)", flush=True)
+    print(f"load average after: {_load()}", flush=True)
 
 
 def acceptance(trials: int, workers: int) -> None:

@@ -11,6 +11,7 @@ program synthesised by arie and the intuitive straight-down push, initial errors
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -37,6 +38,11 @@ def main() -> None:
     from arie_cli.sim.settings import SimSettings
     from arie_cli.synthesis import strategy_for
 
+    def load() -> str:
+        return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+    print(f"load average before: {load()} ({os.cpu_count()} cores)", flush=True)
+    t_all = time.perf_counter()
     rows = []
     for key, label in TASKS:
         if key not in a.tasks.split(","):
@@ -67,6 +73,8 @@ def main() -> None:
         print(f"| {label} | {clearance} | {pi} | {pa} | {cells['intuitive'][0]} | {cells['arie'][0]} |"
               f" {cells['intuitive'][1]}; {cells['arie'][1]} |")
     print(f"\n{a.trials} trials per strategy, seed {a.seed}; ours: Wilson 95 % interval in brackets.")
+    print(f"wall {time.perf_counter() - t_all:.0f} s with {a.workers} workers (issue 12's target for 50 trials, "
+          f"2 workers: <= 180 s); load average after: {load()}")
 
 
 if __name__ == "__main__":
