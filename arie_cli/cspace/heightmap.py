@@ -66,16 +66,20 @@ class Scene:
 
         A term is evaluated only at the query points where it can exceed the terms already
         taken: B is never below the lowest point of the peg (of a piece), so a curve at height h
-        cannot lift z* above h - z_low, nor a peg point p above the face's top minus p_z. The
-        skipped terms could not change the maximum: the result is the same, bit for bit."""
+        cannot lift z* above h - z_low, nor a peg point p above the face's top minus p_z; the
+        flat faces' terms of the lowest corners come first, so that a peg resting on a face
+        skips the curves there. The skipped terms cannot change the maximum. A piece left out
+        of a curve's samples can change which sampled minima the coarse search refines (its
+        two best): on the tested sets a few grid values rose, towards the brute-force value."""
         qx = np.asarray(qx, dtype=float)
         qy = np.asarray(qy, dtype=float)
         shape = np.broadcast(qx, qy).shape
         qx, qy = np.broadcast_to(qx, shape).ravel(), np.broadcast_to(qy, shape).ravel()
         out = np.full(qx.shape, -np.inf)
+        self._lowest_terms(qx, qy, out)
         zlow = self._piece_low.min()
         for curve, h in sorted(self.hole.curves, key=lambda ch: -ch[1]):
-            sel = _where(h - zlow + _BOUND_SLACK > out)
+            sel = _where(h - zlow > out)
             if sel is None:
                 out = np.maximum(out, h - self._curve_min(curve, qx, qy, fine, h - out))
             elif len(sel):
@@ -86,18 +90,39 @@ class Scene:
 
     @cached_property
     def _piece_low(self) -> np.ndarray:
-        """Lowest height of each peg piece relative to O_p (hole frame, mm): B >= it."""
+        """Lowest height of each peg piece relative to O_p (hole frame, mm): B >= it. Formed
+        as the extreme terms form a corner's or an end circle's lowest point (the same bits),
+        so that a peg resting on a face by that point bounds the curve terms by exactly z*."""
         rot = self.peg.rot
         low = []
         for pc in self.peg_model.pieces:
             if pc.radius is None:
-                z = np.column_stack([pc.poly, np.full(len(pc.poly), 0.0)]) @ rot[2]
-                low.append(float(z.min()) + min(pc.z0 * rot[2, 2], pc.z1 * rot[2, 2]))
+                low.append(min(float((np.column_stack([pc.poly, np.full(len(pc.poly), z)])
+                                      @ rot.T)[:, 2].min()) for z in (pc.z0, pc.z1)))
             else:
-                c = rot[2, 0] * pc.center[0] + rot[2, 1] * pc.center[1]
-                low.append(c + min(pc.z0 * rot[2, 2], pc.z1 * rot[2, 2])
-                           - pc.radius * math.hypot(rot[2, 0], rot[2, 1]))
+                low.append(min(float(_circle_low(rot @ np.array([pc.center[0], pc.center[1], z]),
+                                                 rot[:, 0], rot[:, 1], pc.radius)[2])
+                               for z in (pc.z0, pc.z1)))
         return np.array(low)
+
+    def _lowest_terms(self, qx: np.ndarray, qy: np.ndarray, out: np.ndarray) -> None:
+        """out = max(out, the flat faces' terms of the peg's lowest corners and end circles'
+        lowest points), in place: a first lower bound of z* (the same terms as in
+        :meth:`_extreme_terms`, which takes them again), so that a peg resting on a face
+        prunes the curve terms there."""
+        pts, circles = self.peg.extreme
+        first = [pts[np.argsort(pts[:, 2], kind="stable")[:_FIRST_CORNERS]]] if len(pts) else []
+        for idx, (c, u, w, r) in enumerate(circles):
+            if idx % 2 == 0 or self._use_top_circles:
+                first.append(_circle_low(c, u, w, r)[None, :])
+        if not first:
+            return
+        pu = np.vstack(first)
+        for f in self.hole.faces:
+            if f.chamfer_of is not None:
+                continue
+            for p in pu:
+                np.maximum(out, f.value(p[0] + qx, p[1] + qy) - p[2], out=out)
 
     def _samples(self, curve: Curve, fine: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s, x, y): the curve's sample parameters and points (memoised on the curve)."""
@@ -152,13 +177,13 @@ class Scene:
             for k in order:
                 cols = reach[k, a:a + step].copy()
                 if cap is not None:
-                    cols &= low[k] < cap[a:a + step] + _BOUND_SLACK
+                    cols &= low[k] < cap[a:a + step]    # else h - B <= h - low_k <= out
                 if use:
                     # the pieces are in order of their lowest point; one whose lowest point is
                     # above every point's best sample so far is left out for the whole block
                     bound = vals.min(axis=0)
                     if cap is not None:
-                        bound = np.minimum(bound, cap[a:a + step] + _BOUND_SLACK)
+                        bound = np.minimum(bound, cap[a:a + step])
                     if low[k] >= bound.max():
                         break
                 if not cols.any():
@@ -306,9 +331,7 @@ class Scene:
         for idx, (c, u, w, r) in enumerate(circles):
             if idx % 2 == 1 and not self._use_top_circles:
                 continue                      # a top end circle can never be the first contact
-            g = np.array([u[2], w[2]])
-            n = np.linalg.norm(g)
-            low = c - r * (g[0] * u + g[1] * w) / n if n > 1e-15 else c
+            low = _circle_low(c, u, w, r)
             for f, top in zip(faces, tops):
                 keep = top - low[2] + _BOUND_SLACK > out
                 if f.chamfer_of is not None:
@@ -356,6 +379,14 @@ class Scene:
 
 
 _BOUND_SLACK = 1e-9           # mm: the bounds above are exact; this covers their rounding
+_FIRST_CORNERS = 8            # the lowest corners tried first (a first lower bound of z*)
+
+
+def _circle_low(c: np.ndarray, u: np.ndarray, w: np.ndarray, r: float) -> np.ndarray:
+    """Lowest point (3,) of the circle c + r (cos t u + sin t w)."""
+    g = np.array([u[2], w[2]])
+    n = np.linalg.norm(g)
+    return c - r * (g[0] * u + g[1] * w) / n if n > 1e-15 else c
 
 
 def _min_into(dst: np.ndarray, idx: np.ndarray | None, v: np.ndarray) -> None:
