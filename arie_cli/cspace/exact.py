@@ -123,7 +123,9 @@ class Curve:
             for k in range(1, len(off)):
                 out = np.maximum(out, x * n[k, 0] + y * n[k, 1] - off[k])
             return out
-        inside = _points_in_polygon(x, y, self.poly)
+        if "prepared" not in self.cache:
+            self.cache["prepared"] = _prepared_polygon(self.poly)
+        inside = _points_in_polygon(x, y, self.cache["prepared"])
         return np.where(inside, -1.0, 1.0)
 
     def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -143,13 +145,21 @@ class Curve:
         return float(np.hypot(self.poly[:, 0], self.poly[:, 1]).max())
 
 
-def _points_in_polygon(x: np.ndarray, y: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """Point-in-polygon for arrays of points (shapely's vectorised test; boundary counts in)."""
+def _prepared_polygon(p: np.ndarray):
+    """A shapely polygon of the ring ``p``, prepared for many point tests."""
     import shapely
     from shapely.geometry import Polygon
 
     poly = Polygon(p)
     shapely.prepare(poly)
+    return poly
+
+
+def _points_in_polygon(x: np.ndarray, y: np.ndarray, poly) -> np.ndarray:
+    """Point-in-polygon for arrays of points (shapely's vectorised test on a prepared polygon;
+    boundary counts in)."""
+    import shapely
+
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     return shapely.intersects_xy(poly, x.ravel(), y.ravel()).reshape(x.shape)
 

@@ -119,10 +119,9 @@ class Scene:
             return
         pu = np.vstack(first)
         for f in self.hole.faces:
-            if f.chamfer_of is not None:
-                continue
-            for p in pu:
-                np.maximum(out, f.value(p[0] + qx, p[1] + qy) - p[2], out=out)
+            if f.chamfer_of is None:
+                v = f.value(pu[:, 0, None] + qx[None, :], pu[:, 1, None] + qy[None, :])
+                np.maximum(out, (v - pu[:, 2, None]).max(axis=0), out=out)
 
     def _samples(self, curve: Curve, fine: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s, x, y): the curve's sample parameters and points (memoised on the curve)."""
