@@ -479,8 +479,22 @@ def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> tuple[np.ndarray
     xs = centre[0] + np.linspace(-hw, hw, 41)
     ys = centre[1] + np.linspace(-hw, hw, 41)
     gx, gy = np.meshgrid(xs, ys)
-    z = scene.zstar(gx, gy)
-    if not np.isfinite(z).all():
+    # Where the peg's lowest point L_p is over the top face (outside the mouth: the face is
+    # unbounded outside it), z* >= 0 - L_p,z -- z* includes that very term. Those starts can
+    # be neither the lowest nor unbounded below once a start over the mouth is lower than
+    # that, so z* is evaluated over the mouth first (35-55 % of the window) and elsewhere only
+    # if none is: the same lowest start, bit for bit, as the whole window.
+    low = scene.peg.lowest_point()
+    flat = 0.0 - low[2]
+    over = scene.hole.mouth.contains(low[0] + gx, low[1] + gy)
+    z = np.full(gx.shape, np.inf)          # inf: over the top face, not evaluated (finite there)
+    z[over] = scene.zstar(gx[over], gy[over])
+    if over.any() and np.isfinite(z[over]).all() and z[over].min() < flat:
+        finite = True
+    else:
+        z[~over] = scene.zstar(gx[~over], gy[~over])
+        finite = bool(np.isfinite(z).all())
+    if not finite:
         return None, -np.inf
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
     return refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
