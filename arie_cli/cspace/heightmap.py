@@ -27,6 +27,7 @@ from arie_cli.features.model import PairFeatures
 from arie_cli.tolerances import CSPACE_GOLDEN_ITERS, CSPACE_RIM_SAMPLES
 
 _CHUNK_ELEMS = 1_500_000      # samples x points per block (bounds the temporaries' memory)
+_CACHE_ELEMS = 6_000          # samples x points per lower_sep call of the sampling (in cache)
 
 
 @dataclass(frozen=True)
@@ -195,18 +196,22 @@ class Scene:
                 gx = np.maximum(np.maximum(cen[0] + kx.min() - cx, cx - cen[0] - kx.max()), 0.0)
                 gy = np.maximum(np.maximum(cen[1] + ky.min() - cy, cy - cen[1] - ky.max()), 0.0)
                 rows = gx * gx + gy * gy <= rad * rad
-                if rows.all():
-                    _min_into(vals, idx, self.peg.lower_sep(cx[:, None], cy[:, None], kx[None, :],
-                                                            ky[None, :], [k]))
-                elif rows.any():
-                    rows = np.nonzero(rows)[0]
-                    v = self.peg.lower_sep(cx[rows, None], cy[rows, None], kx[None, :],
-                                           ky[None, :], [k])
-                    if idx is None:
-                        vals[rows] = np.minimum(vals[rows], v)
-                    else:
-                        sub = np.ix_(rows, idx)
-                        vals[sub] = np.minimum(vals[sub], v)
+                # ... and within the piece's capsule (its shadow lies within rho of its projected
+                # axis) moved by the box's centre, widened by the box's half-diagonal
+                e0, e1, rho = self._capsules[k]
+                hx, hy = 0.5 * (kx.max() - kx.min()), 0.5 * (ky.max() - ky.min())
+                ox, oy = e0[0] + 0.5 * (kx.max() + kx.min()), e0[1] + 0.5 * (ky.max() + ky.min())
+                rows &= _seg_dist(cx - ox, cy - oy, e1[0] - e0[0], e1[1] - e0[1]) <= \
+                    rho + math.hypot(hx, hy) + _BOUND_SLACK * (1.0 + rho)
+                rows = np.nonzero(rows)[0]
+                # in blocks of rows that keep the temporaries in cache (same values)
+                nb = max(1, _CACHE_ELEMS // len(kx))
+                for r0 in range(0, len(rows), nb):
+                    rb = rows[r0:r0 + nb]
+                    v = self.peg.lower_sep(cx[rb, None], cy[rb, None], kx[None, :], ky[None, :],
+                                           [k])
+                    sub = rb if idx is None else np.ix_(rb, idx)
+                    vals[sub] = np.minimum(vals[sub], v)
                 if idx is None and use and use[-1][1] is None:
                     use[-1][0].append(k)              # all columns: one call for them
                 else:
@@ -255,6 +260,23 @@ class Scene:
             centres.append(c)
             radii.append(r * (1.0 + 1e-9) + 1e-6)
         return np.array(centres), np.array(radii)
+
+    @cached_property
+    def _capsules(self) -> list[tuple[np.ndarray, np.ndarray, float]]:
+        """Per piece (projected axis ends relative to O_p (2,), radius): the piece's vertical
+        shadow lies within the radius of that segment (a cylinder: its end centres and radius;
+        a prism: its corners' mean at either end and their largest distance from it)."""
+        rot = self.peg.rot
+        out = []
+        for pc in self.peg_model.pieces:
+            if pc.radius is None:
+                c = pc.poly.mean(axis=0)
+                rho = float(np.hypot(*(pc.poly - c).T).max())
+            else:
+                c, rho = np.asarray(pc.center, dtype=float), float(pc.radius)
+            e = np.array([[c[0], c[1], z] for z in (pc.z0, pc.z1)]) @ rot[:2].T
+            out.append((e[0], e[1], rho * (1.0 + 1e-9) + 1e-6))
+        return out
 
     @cached_property
     def _axes(self) -> list[tuple[int, tuple[np.ndarray, np.ndarray, float]]]:
@@ -379,6 +401,13 @@ class Scene:
 
 _BOUND_SLACK = 1e-9           # mm: the bounds above are exact; this covers their rounding
 _FIRST_CORNERS = 8            # the lowest corners tried first (a first lower bound of z*)
+
+
+def _seg_dist(px, py, ux: float, uy: float) -> np.ndarray:
+    """Distance from the points (px, py) to the segment from the origin to (ux, uy)."""
+    uu = ux * ux + uy * uy
+    t = np.clip((px * ux + py * uy) / uu, 0.0, 1.0) if uu > 0 else 0.0
+    return np.hypot(px - t * ux, py - t * uy)
 
 
 def _circle_low(c: np.ndarray, u: np.ndarray, w: np.ndarray, r: float) -> np.ndarray:
