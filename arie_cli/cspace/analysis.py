@@ -479,22 +479,27 @@ def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> tuple[np.ndarray
     xs = centre[0] + np.linspace(-hw, hw, 41)
     ys = centre[1] + np.linspace(-hw, hw, 41)
     gx, gy = np.meshgrid(xs, ys)
-    # Where the peg's lowest point L_p is over the top face (outside the mouth: the face is
-    # unbounded outside it), z* >= 0 - L_p,z -- z* includes that very term. Those starts can
-    # be neither the lowest nor unbounded below once a start over the mouth is lower than
-    # that, so z* is evaluated over the mouth first (35-55 % of the window) and elsewhere only
-    # if none is: the same lowest start, bit for bit, as the whole window.
+    # z* >= T(q + L_p) - L_p,z for the peg's lowest point L_p over a flat face of height T (a
+    # term z* itself takes). z* is evaluated first where L_p is not over the highest flat face
+    # (over the mouth), then where that bound does not exceed the lowest of those by 1e-9 mm;
+    # the other starts (L_p resting on the top face: 65-70 % of the window for the square and
+    # keyed bores) can be neither the lowest nor falling through -- the same start, bit for
+    # bit, as from the whole window.
     low = scene.peg.lowest_point()
-    flat = 0.0 - low[2]
-    over = scene.hole.mouth.contains(low[0] + gx, low[1] + gy)
-    z = np.full(gx.shape, np.inf)          # inf: over the top face, not evaluated (finite there)
-    z[over] = scene.zstar(gx[over], gy[over])
-    if over.any() and np.isfinite(z[over]).all() and z[over].min() < flat:
-        finite = True
-    else:
-        z[~over] = scene.zstar(gx[~over], gy[~over])
-        finite = bool(np.isfinite(z).all())
-    if not finite:
+    lb = np.full(gx.shape, -np.inf)
+    for f in scene.hole.faces:
+        if f.chamfer_of is None:
+            lb = np.maximum(lb, f.value(low[0] + gx, low[1] + gy) - low[2])
+    z = np.full(gx.shape, np.inf)          # inf: not evaluated, finite and above the lowest there
+    fin = np.isfinite(lb)
+    todo = ~fin | (lb < lb[fin].max()) if fin.any() else ~fin   # all but L_p on the highest face
+    if todo.any():
+        z[todo] = scene.zstar(gx[todo], gy[todo])
+    zmin = float(z[todo].min()) if todo.any() else np.inf
+    rest = ~todo & ~(lb > zmin + 1e-9)
+    if rest.any():
+        z[rest] = scene.zstar(gx[rest], gy[rest])
+    if not np.isfinite(z[todo | rest]).all():
         return None, -np.inf
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
     return refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
