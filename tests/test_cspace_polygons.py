@@ -113,3 +113,30 @@ def test_largest_inset_is_the_lp_scipy_solves():
                       bounds=[(None, None), (None, None), (None, None)], method="highs")
         assert res.status == 0
         assert largest_inset(n, b) == pytest.approx(-res.fun, abs=1e-12)
+
+
+@pytest.mark.parametrize("pair_args", [(4, 4.2, 4.3, {}), (3, 4.0, 4.12, {"through": False}),
+                                       (4, 4.2, 4.3, {"chamfer": (0.3, 0.3)})])
+def test_yaw_depth_grid_skips_only_resting_starts(pair_args):
+    """The yaw sweep's start grid leaves out the starts where L_p rests on the top face (z* is
+    at least the resting height there); it must pick the same start, and so the same depth,
+    bit for bit, as z* over the whole 41 x 41 window -- through and blind bores, a chamfer."""
+    import numpy as np
+
+    from arie_cli.cspace import Orientation, Scene
+    from arie_cli.cspace.analysis import _stable_z
+    from arie_cli.cspace.region import refine_min
+
+    n, rp, rh, kw = pair_args
+    pair = polygon_pair(n, rp, rh, **kw)
+    for yaw in (-30.0, -7.5, 0.0, 3.75, 22.5):
+        sc = Scene.from_pair(pair, Orientation("x", 19.2, yaw))
+        centre = -np.array(sc.peg.lowest_point()[:2])
+        hw = sc.hole.mouth.rmax * 1.2
+        xs, ys = centre[0] + np.linspace(-hw, hw, 41), centre[1] + np.linspace(-hw, hw, 41)
+        z = sc.zstar(*np.meshgrid(xs, ys))                       # the whole window
+        assert np.isfinite(z).all()
+        i, j = np.unravel_index(int(np.argmin(z)), z.shape)
+        want = refine_min(sc, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=1e-4, planes=False)
+        got = _stable_z(sc, centre, 1e-4)
+        assert np.array_equal(got[0], want[0]) and got[1] == want[1]
