@@ -460,8 +460,22 @@ def _candidates(vals: np.ndarray, n: int) -> list[np.ndarray]:
     prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
     locmin = (vals <= prev) & (vals <= nxt)
     masked = np.where(locmin, vals, np.inf)
-    order = np.argsort(masked, axis=0, kind="stable")[:n]
-    return [order[i] for i in range(min(n, len(order)))]
+    order = _smallest(masked, n)
+    return [order[i] for i in range(len(order))]
+
+
+def _smallest(masked: np.ndarray, n: int) -> np.ndarray:
+    """(n, columns) row indices of each column's n smallest values, ties to the lower index
+    (the set a stable argsort's first n rows hold, in increasing index order; the callers
+    use the set only). A partition and a cumulative count instead of a full sort."""
+    rows = masked.shape[0]
+    if n >= rows:
+        return np.argsort(masked, axis=0, kind="stable")[:n]
+    kth = np.partition(masked, n - 1, axis=0)[n - 1]
+    less = masked < kth
+    eq = masked == kth
+    sel = less | (eq & (np.cumsum(eq, axis=0) <= n - less.sum(axis=0)))
+    return np.nonzero(sel.T)[1].reshape(masked.shape[1], n).T
 
 
 def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
@@ -475,7 +489,7 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
     n, g = vals.shape
     prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
     masked = np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
-    order = np.argsort(masked, axis=0, kind="stable")[:ncand]          # (c, g)
+    order = _smallest(masked, ncand)                                     # (c, g)
     best = vals.min(axis=0)
     t = s[order]                                                          # (c, g)
     lo = s[(order - 1) % n] - (order == 0)
