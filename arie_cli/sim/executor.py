@@ -38,6 +38,7 @@ VERDICTS = ("inserted", "jammed", "slipped_off", "timeout", "invalid")
 FREE_GAP_MM = 0.3          # free-space motion is integrated from this distance to the part on
 CONTACT_FORCE_N = 0.05     # a contact force above this counts as contact
 DEPTH_CHECK_SPEED_FALLBACK_MM_S = 2.0
+CARRY_PROJECTION_PASSES = 20   # bound on the passes of _carry_along_contacts
 
 
 @dataclass(frozen=True)
@@ -305,29 +306,55 @@ class Executor:
         point along (the floating carriage and the z servo's reference move by the grip point's
         displacement), so the turn itself does not swing O_p sideways by grip height x angle.
 
-        The floating carriage is moved (its position set), not carried by a velocity. A velocity
+        The floating carriage is moved (its position set), not carried by a velocity: a velocity
         carry is stopped by friction where the input shaft's 29.5 mm shoulder rests on the top
-        face, and the float (no stiffness) never makes the lost carry up: input-shaft ARIE trials
-        0-3 then jammed 1.7 mm off the axis (measured; they insert with the position carry).
-        Setting the position sinks the peg up to the displacement into a wall it is pressed
-        against (4-5 um transients at 1 ms; at a 2 ms step the push-out chatters between the
-        walls, 17-27 um against the 25 um invalid limit) -- which is what keeps the step at 1 ms."""
+        face, the float (no stiffness) never makes it up, and input-shaft ARIE trials 0-3 then
+        jammed 1.7 mm off the axis. The move leaves out what would push the peg into a contact
+        (:meth:`_carry_along_contacts`)."""
         h = self.scene.grip_height_mm
         old_axis = axis_of(*self.wrist.target_wpr)
         new_axis = axis_of(*wpr)
         d = [h * (n - o) for n, o in zip(new_axis, old_axis)]
         self.wrist.set_orientation(wpr)
-        for j in (0, 1):
+        dx = d[0] if self.wrist.floating[0] else 0.0
+        dy = d[1] if self.wrist.floating[1] else 0.0
+        if dx or dy:
+            dx, dy = self._carry_along_contacts(dx, dy)
+        for j, dj in ((0, dx), (1, dy)):
             if self.wrist.floating[j]:
                 q = self.p.getJointState(self.scene.wrist, j, physicsClientId=self.scene.cid)
-                self.p.resetJointState(self.scene.wrist, j, q[0] + d[j], q[1],
-                                       physicsClientId=self.scene.cid)
+                self.p.resetJointState(self.scene.wrist, j, q[0] + dj, q[1], physicsClientId=self.scene.cid)
             else:
                 self.wrist.target_grip[j] += d[j]
         if self.wrist.z_mode == "velocity":
             self.wrist.z_ref += d[2]
         else:
             self.wrist.target_grip[2] += d[2]
+
+    def _carry_along_contacts(self, dx: float, dy: float) -> tuple[float, float]:
+        """The carried displacement (mm, hole frame x and y) without its components into the
+        contacts the peg is in: for each contact normal (its xy part) that the move would push
+        the peg into, that component is removed, repeated until no contact is pushed into
+        (alternating projections onto the half-planes; 0 satisfies all, so this converges).
+        Moving the carriage rigidly into a wall is what the solver then pushed out again with a
+        velocity: 4-5 um transients at 1 ms, and at 2 ms a period-2 chatter between the walls
+        (17-27 um against the 25 um invalid limit). Along the surfaces the carriage is still
+        moved rigidly, through friction and the grip's compliance, as before: a velocity carry
+        instead let the input shaft's shoulder pin the peg on the top face (trials 0-3 jammed)."""
+        normals = [c[7] for c in self.p.getContactPoints(self.scene.wrist, self.scene.hole,
+                                                          physicsClientId=self.scene.cid)]
+        for _ in range(CARRY_PROJECTION_PASSES):
+            pushed = False
+            for n in normals:              # on the hole, pointing toward the peg
+                into = dx * n[0] + dy * n[1]
+                nn = n[0] * n[0] + n[1] * n[1]
+                if into < -1e-12 and nn > 1e-12:
+                    dx -= into * n[0] / nn
+                    dy -= into * n[1] / nn
+                    pushed = True
+            if not pushed:
+                break
+        return dx, dy
 
     def _push_speed(self) -> float:
         pushes = self.strategy.steps_of(ir.Push)

@@ -19,8 +19,20 @@ from arie_cli.sim.settings import FORCE_SCALE, GRAVITY_MM_S2, TORQUE_SCALE_NMM
 HOLD_GAIN = 1.0            # position servo gain of held axes (Bullet's ERP-like gain)
 POSITION_FORCE_N = 1e5     # force of a position-held linear axis, N (stiff robot)
 RIGID_TORQUE_NMM = 1e9     # "rigid" orientation hold, N mm
-SERVO_KP = 0.3             # z servo stiffness, as (K dt^2 / m) per time step
-SERVO_KD = 0.9             # z servo damping, as (D dt / m)
+
+
+def servo_gains(mass: float, dt_s: float) -> tuple[float, float]:
+    """Stiffness and damping (world units) of an explicit PD servo on ``mass`` (kg, or an
+    inertia in kg mm^2) stepped at ``dt_s``: the deadbeat pair K = m / dt^2, D = m / dt.
+
+    The servo's force is computed before each step and Bullet integrates semi-implicitly, so
+    per step x' = (1 - a) x + (1 - b) v dt with a = K dt^2 / m, b = D dt / m: stable only for
+    a < 4 - 2 b, and a = b = 1 puts both poles at 0 (an error is gone in two steps, no
+    ringing) -- the stiffest the step allows without overshoot. The stiffness therefore goes
+    as 1 / dt^2: 2.5e6 N mm/rad on the 1e4 kg mm^2 wrist and 500 N/mm on the 2 kg carriage at
+    2 ms (the gains tuned for 1 ms, a = 0.3 and b = 0.9, gave 4x less at 2 ms, and the rigid
+    0.5 deg wedge then held 0.4983 deg; 0.4992 deadbeat)."""
+    return mass / dt_s ** 2, mass / dt_s
 
 
 def rot_wpr(w_deg: float, p_deg: float, r_deg: float) -> np.ndarray:
@@ -189,7 +201,7 @@ class Wrist:
             z, vz = js[2][:2]
             dt = self.scene.settings.time_step_s
             m = self.scene.moving_mass_kg
-            kp, kd = m * SERVO_KP / dt ** 2, m * SERVO_KD / dt
+            kp, kd = servo_gains(m, dt)
             cap = self.force_cap_n * FORCE_SCALE
             self.z_ref -= self.push_speed_mm_s * dt
             self.z_ref = min(max(self.z_ref, z - cap / kp), z + cap / kp)
@@ -209,7 +221,7 @@ class Wrist:
         inertia = self.scene.wrist_inertia_kg_mm2
         dt = s.time_step_s
         if s.grip_stiffness_nmm_rad is None:
-            kp, kd = inertia * SERVO_KP / dt ** 2, inertia * SERVO_KD / dt
+            kp, kd = servo_gains(inertia, dt)
         else:
             kp = s.grip_stiffness_nmm_rad * TORQUE_SCALE_NMM
             kd = 2.0 * math.sqrt(kp * inertia)
