@@ -278,17 +278,6 @@ class Scene:
             out.append((e[0], e[1], rho * (1.0 + 1e-9) + 1e-6))
         return out
 
-    @cached_property
-    def _axes(self) -> list[tuple[int, tuple[np.ndarray, np.ndarray, float]]]:
-        """(piece, projected end centres relative to O_p, radius) of each cylinder."""
-        rot = self.peg.rot
-        out = []
-        for k, pc in enumerate(self.peg_model.pieces):
-            if pc.radius is not None:
-                e = np.array([[pc.center[0], pc.center[1], z] for z in (pc.z0, pc.z1)]) @ rot[:2].T
-                out.append((k, (e[0], e[1], pc.radius)))
-        return out
-
     def _reach(self, curve: Curve, qx: np.ndarray, qy: np.ndarray) -> np.ndarray:
         """(pieces, points) bool: may piece k meet the curve moved by -q (its shadow disc comes
         within its radius of the curve)? False only where it certainly does not."""
@@ -299,19 +288,15 @@ class Scene:
         if curve.poly is None:
             d = np.hypot(px - curve.center[0], py - curve.center[1])
             out = np.abs(d - curve.radius) <= rad
-            # a cylinder's shadow lies within its radius of its projected axis: the circle
-            # meets that capsule only if its radius is between the axis' nearest distance
-            # from the centre minus r and its farthest plus r
-            for k, (e0, e1, r) in self._axes:
+            # a piece's shadow lies within its capsule's radius of its projected axis: the
+            # circle meets the capsule only if its radius is between the axis' nearest
+            # distance from the centre minus that radius and its farthest plus it
+            for k, (e0, e1, r) in enumerate(self._capsules):
                 ax, ay = e0[0] + qx - curve.center[0], e0[1] + qy - curve.center[1]
                 bx, by = e1[0] + qx - curve.center[0], e1[1] + qy - curve.center[1]
-                ux, uy = e1[0] - e0[0], e1[1] - e0[1]
-                uu = ux * ux + uy * uy
-                t = np.clip(-(ax * ux + ay * uy) / uu, 0.0, 1.0) if uu > 0 else 0.0
-                dmin = np.hypot(ax + t * ux, ay + t * uy)
+                dmin = _seg_dist(-ax, -ay, e1[0] - e0[0], e1[1] - e0[1])
                 dmax = np.maximum(np.hypot(ax, ay), np.hypot(bx, by))
-                slack = r * 1e-9 + 1e-6
-                out[k] &= (dmin - r - slack <= curve.radius) & (curve.radius <= dmax + r + slack)
+                out[k] &= (dmin - r <= curve.radius) & (curve.radius <= dmax + r)
             return out
         if curve._geom[3]:                     # convex: |mitred offset| <= the distance
             return np.abs(curve.dist_out(px, py)) <= rad
