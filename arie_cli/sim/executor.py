@@ -335,22 +335,28 @@ class Executor:
         """The carried displacement (mm, hole frame x and y) without its components into the
         contacts the peg is in: for each contact normal (its xy part) that the move would push
         the peg into, that component is removed, repeated until no contact is pushed into
-        (alternating projections onto the half-planes; 0 satisfies all, so this converges).
+        (cyclic projections onto the half-planes: 0 satisfies all, so they converge, but in a
+        wedge they zigzag toward it slowly and the bound of CARRY_PROJECTION_PASSES passes is
+        usually what ends them -- 1821 of 4355 turn steps of crankshaft trial 2 -- leaving a
+        push-in that is a small part of the step's displacement).
         Moving the carriage rigidly into a wall is what the solver then pushed out again with a
         velocity: 4-5 um transients at 1 ms, and at 2 ms a period-2 chatter between the walls
         (17-27 um against the 25 um invalid limit). Along the surfaces the carriage is still
         moved rigidly, through friction and the grip's compliance, as before: a velocity carry
         instead let the input shaft's shoulder pin the peg on the top face (trials 0-3 jammed)."""
-        normals = [c[7] for c in self.p.getContactPoints(self.scene.wrist, self.scene.hole,
-                                                          physicsClientId=self.scene.cid)]
+        normals = []                       # (nx, ny, nx^2 + ny^2) of the contact normals
+        for c in self.p.getContactPoints(self.scene.wrist, self.scene.hole, physicsClientId=self.scene.cid):
+            nx, ny = c[7][0], c[7][1]          # on the hole, pointing toward the peg
+            nn = nx * nx + ny * ny
+            if nn > 1e-12:
+                normals.append((nx, ny, nn))
         for _ in range(CARRY_PROJECTION_PASSES):
             pushed = False
-            for n in normals:              # on the hole, pointing toward the peg
-                into = dx * n[0] + dy * n[1]
-                nn = n[0] * n[0] + n[1] * n[1]
-                if into < -1e-12 and nn > 1e-12:
-                    dx -= into * n[0] / nn
-                    dy -= into * n[1] / nn
+            for nx, ny, nn in normals:
+                into = dx * nx + dy * ny
+                if into < -1e-12:
+                    dx -= into * nx / nn
+                    dy -= into * ny / nn
                     pushed = True
             if not pushed:
                 break
