@@ -82,17 +82,21 @@ def _translator():
 
 def step_to_glb(data: bytes, *, tol_linear: float, tol_angular: float,
                 brep_types: frozenset[str] = frozenset({"cylinder"})) -> bytes:
-    """cascadio's GLB of the STEP bytes ``data`` (tolerances in metres / radians, absolute)."""
+    """cascadio's GLB of the STEP bytes ``data`` (tolerances in metres / radians, absolute).
+
+    Meshed on one thread: OpenCASCADE's parallel mesher gives the same bytes and was 10-20 %
+    slower on the library's parts (thread start-up for a few thousand triangles)."""
     core = _translator()
     if core is not None:
         return core.to_glb_bytes(data=data, file_type=core.FileType.STEP, tol_linear=tol_linear,
                                  tol_angular=tol_angular, tol_relative=False, merge_primitives=True,
-                                 use_parallel=True, include_brep=True, brep_types=set(brep_types),
+                                 use_parallel=False, include_brep=True, brep_types=set(brep_types),
                                  include_materials=False)
     import cascadio                      # another layout of the package: its public call
 
     return cascadio.load(data, file_type="step", tol_linear=tol_linear, tol_angular=tol_angular,
-                         tol_relative=False, include_brep=True, brep_types=set(brep_types))
+                         tol_relative=False, use_parallel=False, include_brep=True,
+                         brep_types=set(brep_types))
 
 
 def _chunks(glb: bytes) -> tuple[dict, bytes]:
