@@ -64,7 +64,12 @@ DEFAULT_PUSH_SPEED_MM_S = 2.0    # paper: about 2 mm/s
 DEFAULT_FORCE_CAP_N = 20.0
 
 # --- sim (PyBullet dry run; measured settings of shared/reference/simulation.md) -----------
-SIM_TIME_STEP_S = 1e-3               # fixed time step
+# The fixed time step. 2 ms halves a trial's steps against 1 ms with the closed-form checks
+# inside their tolerances (the servo gains follow the step: sim.wrist.servo_gains). Peak contact
+# penetration of crankshaft ARIE trials 0-7 (seed 2017, every step sampled): 2.9-10.7 um
+# against the 25 um invalid limit, and 18.3 um once (trial 6: the peg sliding into the valley
+# at ~15 mm/s travels that far in one step before the contact is found).
+SIM_TIME_STEP_S = 2e-3
 SIM_SOLVER_ITERATIONS = 50           # 200 for final figures
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)
@@ -85,7 +90,7 @@ SIM_DEPTH_TOL_MM = 0.1               # inserted when O_p is within this of the r
 SIM_STALL_TIME_S = 0.6               # no progress for this long at the force cap = stuck
 SIM_STALL_PROGRESS_MM = 0.02         # ... "no progress" means O_p z moved less than this
 SIM_MAX_TRIAL_TIME_S = 30.0          # simulated time limit of one trial
-SIM_RECORD_EVERY_STEPS = 10          # time series sample period, in time steps
+SIM_RECORD_EVERY_STEPS = 5           # time series and penetration-check period, in time steps (10 ms)
 SIM_SEGMENTS_MIN = 64                # fallback bore polygon resolution for the scene
 
 # --- cad builders and the part library (arie_cli/cad, parts/) ---------------------------------

@@ -14,12 +14,7 @@ from arie_cli import tolerances as tol
 FORCE_SCALE = 1000.0          # N -> kg mm / s^2 (world units)
 TORQUE_SCALE_NMM = 1000.0     # N mm -> kg mm^2 / s^2 (world units)
 GRAVITY_MM_S2 = 9810.0
-# The fixed time step. 2 ms halves a trial's steps against 1 ms with the closed-form checks
-# inside their tolerances (the servo gains follow the step: wrist.servo_gains). Peak contact
-# penetration of crankshaft ARIE trials 0-7 (seed 2017, every step sampled): 2.9-10.7 um
-# against the 25 um invalid limit, and 18.3 um once (trial 6: the peg sliding into the valley
-# at ~15 mm/s travels that far in one step before the contact is found).
-TIME_STEP_S = 2e-3
+TIME_STEP_S = tol.SIM_TIME_STEP_S      # the fixed step: chosen (and measured) in tolerances
 
 
 @dataclass(frozen=True)
