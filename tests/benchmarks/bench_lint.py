@@ -39,28 +39,10 @@ ROOT = Path(__file__).resolve().parents[2]
 TARGET_MB_S = 5.0
 TARGET_BYTES_PER_BYTE = 10.0
 
-_HEADER = """/PROG  {name}
-/ATTR
-OWNER\t\t= MNEDITOR;
-COMMENT\t\t= "lint benchmark";
-PROG_SIZE\t= 0;
-CREATE\t\t= DATE 70-01-01  TIME 00:00:00;
-MODIFIED\t= DATE 70-01-01  TIME 00:00:00;
-FILE_NAME\t= ;
-VERSION\t\t= 0;
-LINE_COUNT\t= {count};
-MEMORY_SIZE\t= 0;
-PROTECT\t\t= READ_WRITE;
-TCD:  STACK_SIZE\t= 0,
-      TASK_PRIORITY\t= 50,
-      TIME_SLICE\t= 0,
-      BUSY_LAMP_OFF\t= 0,
-      ABORT_REQUEST\t= 0,
-      PAUSE_REQUEST\t= 0;
-DEFAULT_GROUP\t= 1,*,*,*,*;
-CONTROL_CODE\t= 00000000 00000000;
-/MN
-"""
+if str(ROOT / "tests") not in sys.path:
+    sys.path.insert(0, str(ROOT / "tests"))
+from test_lint_support import HEADER  # noqa: E402 - the lint tests' TP header, one copy
+
 
 _POS = """P[{n}]{{
    GP1:
@@ -125,7 +107,7 @@ def make_tp(path: Path, size: int, unique: bool) -> None:
         est += sum(len(b) + 10 for b in block)
     bodies += _TAIL
     with open(path, "w", encoding="ascii", newline="\n") as f:
-        f.write(_HEADER.format(name=path.stem.upper(), count=len(bodies)))
+        f.write(HEADER.format(name=path.stem.upper(), comment="lint benchmark", count=len(bodies)))
         for k, b in enumerate(bodies, 1):
             f.write(_mn(k, b))
         f.write("/POS\n")
