@@ -13,15 +13,22 @@ def unique_first_inverse(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     Uses :func:`stable_order` (a plain sort of packed keys, several times faster than
     :func:`numpy.unique` or ``argsort`` on the 10^5-10^7 keys of a fine mesh).
     """
+    order, start, inverse = sorted_groups(keys)
+    return order[start], inverse
+
+
+def sorted_groups(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The sort behind :func:`unique_first_inverse`, whole: (stable order (n,); start (n,),
+    True where a new key begins in sorted order; inverse (n,), each entry's distinct-key
+    position) -- for callers that also need the groups' members."""
     order, sk = stable_order(keys)
     start = np.empty(len(sk), dtype=bool)
     if len(sk):
         start[0] = True
         np.not_equal(sk[1:], sk[:-1], out=start[1:])
-    group = np.cumsum(start) - 1
     inverse = np.empty(len(keys), dtype=np.int64)
-    inverse[order] = group
-    return order[start], inverse
+    inverse[order] = np.cumsum(start) - 1
+    return order, start, inverse
 
 
 def stable_order(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -117,14 +124,7 @@ class Topology:
         key = lo * np.int64(n_vertices) + hi
         # one stable sort of the 3m edge keys serves the unique edges, their faces and the
         # face adjacency (no second sort)
-        order, sk = stable_order(key)
-        start = np.empty(len(sk), dtype=bool)
-        if len(sk):
-            start[0] = True
-            np.not_equal(sk[1:], sk[:-1], out=start[1:])
-        group = np.cumsum(start) - 1
-        inverse = np.empty(len(key), dtype=np.int64)
-        inverse[order] = group
+        order, start, inverse = sorted_groups(key)
         first = order[start]
         self.faces = f
         self.edges = np.stack([lo[first], hi[first]], axis=1)
