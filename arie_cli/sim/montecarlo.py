@@ -16,6 +16,7 @@ from typing import Callable, Iterator
 import numpy as np
 
 from arie_cli import interrupts, ir
+from arie_cli.pools import terminate_pool
 from arie_cli.sim.executor import VERDICTS, InitialError, TrialResult, run_trial
 from arie_cli.sim.settings import SimSettings
 
@@ -181,17 +182,4 @@ def _run_in_pool(jobs, strategy_json: str, settings: SimSettings, workers: int,
         if finished:
             pool.shutdown(wait=True)
         else:
-            # an error or a Ctrl-C: do not wait for the trials still running (the executor
-            # has no public terminate before Python 3.14; shutdown() forgets its processes)
-            procs = list((getattr(pool, "_processes", None) or {}).values())
-            for proc in procs:
-                try:
-                    proc.terminate()
-                except Exception:  # noqa: BLE001 - already gone
-                    pass
-            pool.shutdown(wait=False, cancel_futures=True)
-            for proc in procs:
-                try:
-                    proc.join(5)
-                except Exception:  # noqa: BLE001
-                    pass
+            terminate_pool(pool)         # an error or a Ctrl-C: not waiting for running trials

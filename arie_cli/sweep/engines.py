@@ -25,6 +25,7 @@ import uuid
 from typing import Any, Callable
 
 from arie_cli.errors import ArieError, InputError
+from arie_cli.pools import terminate_pool
 
 MAX_POOL_RESTARTS = 3
 DASK_CONNECT_TIMEOUT_S = 20
@@ -109,18 +110,7 @@ class LocalPool(InProcess):
         pool, self._pool = self._pool, None
         if pool is None:
             return
-        procs = list(getattr(pool, "_processes", {}).values())
-        for p in procs:
-            try:
-                p.terminate()
-            except Exception:  # noqa: BLE001 - already gone
-                pass
-        pool.shutdown(wait=False, cancel_futures=True)
-        for p in procs:
-            try:
-                p.join(timeout=5)
-            except Exception:  # noqa: BLE001
-                pass
+        terminate_pool(pool)
 
     def close(self) -> None:
         pool, self._pool = self._pool, None
