@@ -17,7 +17,7 @@ import typer
 from arie_cli import tolerances as tol
 from arie_cli.cli import app
 from arie_cli.cli.options import (
-    CellFile, Force, Friction, PegEnd, Tilt, TiltAxis, UncertaintyDeg, UncertaintyMm, Units,
+    CellFile, Force, Friction, HeaderDate, PegEnd, Tilt, TiltAxis, UncertaintyDeg, UncertaintyMm, Units,
 )
 
 
@@ -39,8 +39,7 @@ def compile_cmd(
     units: Units = None,
     peg_end: PegEnd = None,
     force: Force = False,
-    date: Annotated[Optional[str], typer.Option("--date", help="Header date 'YYYY-MM-DD[ hh:mm:ss]' (default: "
-                                                               "SOURCE_DATE_EPOCH, else 1970-01-01).")] = None,
+    date: HeaderDate = None,
 ) -> None:
     """Compile a peg-hole pair into FANUC TP (.ls), KAREL (.kl) and JSON programs."""
     import sys

@@ -106,7 +106,9 @@ Iterations = Annotated[Optional[int], typer.Option(
 
 # --- outputs ---------------------------------------------------------------------------------
 Force = Annotated[bool, typer.Option("--force", help="Overwrite existing output files.")]
+HeaderDate = Annotated[Optional[str], typer.Option("--date", help="Header date 'YYYY-MM-DD[ hh:mm:ss]' (default: "
+                                                                  "SOURCE_DATE_EPOCH, else 1970-01-01).")]
 
 __all__ = ["Tilt", "TiltAxis", "Friction", "UncertaintyDeg", "UncertaintyMm", "Units", "PegEnd",
            "CellFile", "Trials", "Seed", "Workers", "DesignUncertaintyDeg", "DesignUncertaintyMm", "Iterations",
-           "Force"]
+           "Force", "HeaderDate"]

@@ -16,7 +16,8 @@ import typer
 from arie_cli import tolerances as tol
 from arie_cli.cli import app
 from arie_cli.cli.options import (
-    CellFile, Force, Friction, PegEnd, Seed, Tilt, TiltAxis, Trials, UncertaintyDeg, UncertaintyMm, Units,
+    CellFile, Force, Friction, HeaderDate, PegEnd, Seed, Tilt, TiltAxis, Trials, UncertaintyDeg, UncertaintyMm,
+    Units,
 )
 
 
@@ -37,8 +38,7 @@ def report_cmd(
     units: Units = None,
     peg_end: PegEnd = None,
     force: Force = False,
-    date: Annotated[Optional[str], typer.Option("--date", help="Header date 'YYYY-MM-DD[ hh:mm:ss]' (default: "
-                                                               "SOURCE_DATE_EPOCH, else 1970-01-01).")] = None,
+    date: HeaderDate = None,
 ) -> None:
     """Write one self-contained HTML review page of a pair: features, funnel, strategy, 3-D view,
     simulation, controller needs and programs."""
