@@ -14,7 +14,6 @@ from __future__ import annotations
 import io
 import os
 import stat
-import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -205,7 +204,7 @@ def _looks_ascii(data: bytes) -> bool:
 
 
 def _read_step(path: Path):
-    from arie_cli.ingest.glb import GlbError, read_glb, step_to_glb
+    from arie_cli.ingest.glb import read_glb, step_to_glb
 
     data = _read_bytes(path)
     head = data[:64].lstrip()
@@ -217,10 +216,7 @@ def _read_step(path: Path):
         meshes = read_glb(glb)
     except ImportError:  # pragma: no cover - cascadio is a dependency
         raise InputError("reading STEP needs the 'cascadio' package", path) from None
-    except (GlbError, KeyError, IndexError, TypeError, ValueError, struct.error) as e:
-        raise InputError("not a readable STEP: OpenCASCADE could not translate it "
-                         f"({type(e).__name__})", path) from None
-    except Exception as e:  # noqa: BLE001 - the translator's own failures
+    except Exception as e:  # noqa: BLE001 - the translator's failures and a GLB it left unreadable
         raise InputError("not a readable STEP: OpenCASCADE could not translate it "
                          f"({type(e).__name__})", path) from None
     out = []
