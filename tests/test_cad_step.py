@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -147,6 +148,11 @@ def test_rebuilds_are_byte_identical_and_clock_free(tmp_path):
 
 def test_gmsh_state_of_the_caller_is_untouched():
     gmsh = pytest.importorskip("gmsh")
+    # gmsh.initialize() resets SIGPIPE to its default action in the calling process (C level,
+    # invisible to signal.getsignal) and finalize() leaves it so: this test is the caller, and
+    # a pytest process left like that was killed (exit 141) by a later test's broken worker
+    # pipe. arie itself runs gmsh only in worker subprocesses.
+    sigpipe = signal.getsignal(signal.SIGPIPE)
     gmsh.initialize(interruptible=False)
     try:
         gmsh.option.setNumber("General.Terminal", 0)
@@ -158,6 +164,7 @@ def test_gmsh_state_of_the_caller_is_untouched():
         assert gmsh.model.getEntities(3) == [(3, 1)]
     finally:
         gmsh.finalize()
+        signal.signal(signal.SIGPIPE, sigpipe)
 
 
 def test_worker_reports_failure_in_one_line(tmp_path):
