@@ -20,7 +20,7 @@ import numpy as np
 from arie_cli.cspace.exact import HoleModel, PegModel
 from arie_cli.cspace.heightmap import Orientation, Scene
 from arie_cli.cspace.region import (
-    HeightGrid, RegionTest, end_below_rim, refine_min, test_region,
+    HeightGrid, RegionTest, descend, end_below_rim, pushed_aside, refine_min, test_region,
 )
 from arie_cli.cspace.tilt import choose_tilt, fits, min_tilt_deg
 from arie_cli.errors import GeometryError, InputError
@@ -517,6 +517,7 @@ def _rotate_back(clock: _Clock, hole: HoleModel, peg: PegModel, first: RegionEnt
     for n in sorted({n0, n0 + 1, math.ceil(1.5 * n0), 2 * n0, 3 * n0}):
         step = theta / n
         q = np.array(first.stable_point_mm[:2])
+        z_prev = float(first.stable_point_mm[2])
         pts = [tuple(first.stable_point_mm)]
         tilts = []
         ok, inserted_at = True, None
@@ -524,24 +525,29 @@ def _rotate_back(clock: _Clock, hole: HoleModel, peg: PegModel, first: RegionEnt
             clock.check(f"rotate-back, {n} steps")
             t = theta - i * step
             sc = Scene(hole, peg, Orientation(axis, t, first.yaw_deg))
-            qr, zr = refine_min(sc, q, 0.02, xtol=CSPACE_ROTATE_BACK_XTOL_MM, planes=False)   # only descending steps
+            # the push after the step: the peg leaves where the step put it (z* at the new
+            # orientation, above its old height where the step lifts it) along the way of
+            # steepest descent of z*; it slides there only if z* falls by more than mu times
+            # the length of that way (the mean slope beats the friction cone)
+            q = pushed_aside(sc, q, z_prev)
+            z0 = float(sc.zstar(q[:1], q[1:], fine=True)[0])
+            qd, zd, path, _ = descend(sc, q, 0.0, xtol=CSPACE_ROTATE_BACK_XTOL_MM)
             tilts.append(t)
+            if friction > 0 and path > 0 and math.isfinite(zd) and z0 - zd <= friction * path:
+                ok = False
+                why = (f"with {n} steps the stable point at {t + step:.2f} deg is not in the basin "
+                       f"of the next orientation ({t:.2f} deg): the way down z* from it falls "
+                       f"{z0 - zd:.4f} mm over {path:.4f} mm, a mean slope of {(z0 - zd) / path:.3f}, "
+                       f"not more than mu = {friction:g} (the push sticks)")
+                break
+            qr, zr = refine_min(sc, qd, 4.0 * CSPACE_ROTATE_BACK_XTOL_MM, xtol=CSPACE_ROTATE_BACK_XTOL_MM,
+                                planes=False) if math.isfinite(zd) else (qd, zd)
             if end_below_rim(sc, last_layer, zr):
                 inserted_at = t
                 if math.isfinite(zr):
                     pts.append((float(qr[0]), float(qr[1]), float(zr)))
                 break
-            seg = q[None, :] + np.linspace(0.0, 1.0, 12)[:, None] * (qr - q)[None, :]
-            zs = sc.zstar(seg[:, 0], seg[:, 1], fine=True)
-            drop = -np.diff(zs)
-            moved = float(np.hypot(*(qr - q)))
-            if not np.all(drop > -1e-9) or (friction > 0 and moved > 1e-6 and
-                                             zs[0] - zs[-1] <= friction * moved):
-                ok = False
-                why = (f"with {n} steps the stable point at {t + step:.2f} deg is not in the basin "
-                       f"of the next orientation ({t:.2f} deg)")
-                break
-            q = qr
+            q, z_prev = qr, float(zr)
             pts.append((float(qr[0]), float(qr[1]), float(zr)))
         if ok and inserted_at is None:
             ok = False

@@ -36,7 +36,7 @@ import numpy as np
 
 from arie_cli.cspace.heightmap import Scene
 from arie_cli.tolerances import (
-    CSPACE_FLAT_SLOPE, CSPACE_GRID_MARGIN, CSPACE_GRID_N, CSPACE_REFINE_XTOL_MM,
+    CSPACE_FLAT_SLOPE, CSPACE_GRID_MARGIN, CSPACE_GRID_N, CSPACE_REFINE_XTOL_MM, CSPACE_ROTATE_BACK_XTOL_MM,
     CSPACE_STRICT_RISE_MM, CSPACE_WEDGE_JUMP_MM,
 )
 
@@ -123,6 +123,75 @@ def refine_min(scene: Scene, x0: np.ndarray, scale: float, xtol: float = CSPACE_
         else:
             rho /= 4.0
     return q, zq
+
+
+def pushed_aside(scene: Scene, q: np.ndarray, z: float, reach_mm: float = 0.5) -> np.ndarray:
+    """Where a turn leaves a peg that was at O_p (x, y, z) = (``q``, ``z``) before it, x and y
+    floating: the nearest point of the region (x, y, z* >= z) to it, i.e. the peg pushed out of
+    the material the turn moved it into -- sideways by a bore wall, up by the top face or the rim,
+    whichever is the shorter way (a quasi-static contact takes the least displacement). Searched
+    on 32 directions at radii from 1 um to ``reach_mm``, then refined about the best; returns
+    O_p (x, y) (``q`` itself where the turn moved nothing into the material)."""
+    q = np.asarray(q, dtype=float)
+    z0 = float(fine_z(scene, q)[0])
+    if not z0 > z + 1e-9:
+        return q
+    best, cost = q, (z0 - z) ** 2
+    dirs = np.array([[math.cos(a), math.sin(a)] for a in np.arange(32) * math.pi / 16])
+    radii = reach_mm * 0.5 ** np.arange(12)[::-1]
+    pts = (q[None, None, :] + radii[:, None, None] * dirs[None, :, :]).reshape(-1, 2)
+    zz = fine_z(scene, pts)
+    c = np.sum((pts - q) ** 2, axis=1) + np.maximum(zz - z, 0.0) ** 2
+    k = int(np.argmin(c))
+    if c[k] < cost:
+        best, cost = pts[k], float(c[k])
+    rho = float(np.hypot(*(best - q))) / 2.0 or 1e-3
+    for _ in range(30):                  # pattern search on the same cost about the best
+        if rho < CSPACE_ROTATE_BACK_XTOL_MM:
+            break
+        cand = best + rho * _DIRS16
+        zc = fine_z(scene, cand)
+        cc = np.sum((cand - q) ** 2, axis=1) + np.maximum(zc - z, 0.0) ** 2
+        k = int(np.argmin(cc))
+        if cc[k] < cost:
+            best, cost = cand[k], float(cc[k])
+        else:
+            rho /= 2.0
+    return best
+
+
+def descend(scene: Scene, x0: np.ndarray, friction: float, step_mm: float = 0.02,
+            xtol: float = CSPACE_ROTATE_BACK_XTOL_MM, max_moves: int = 400) -> tuple[np.ndarray, float, float, bool]:
+    """Where a peg pushed straight down from O_p (x, y) = ``x0`` comes to rest (x and y floating,
+    Coulomb friction ``friction``): a quasi-static walk down the exact z*. Each move probes z* in
+    16 directions at radius rho and goes to the lowest probe if the peg slides there
+    (:func:`slides`: the descent slope against the rises square to it, as the basin test of
+    :func:`test_region` uses); otherwise rho halves, down to ``xtol``.
+
+    Returns (O_p xy, z*, path, held): ``path`` is the length of the walk (mm, 0 when the peg
+    never slid); ``held`` is True when the walk ended held by friction (z* still falls within
+    ``xtol`` but too gently to slide), False at a local minimum of z* to ``xtol`` (a flat floor
+    counts as one). With ``friction`` 0 the walk is the way of steepest descent.
+    Unlike a straight segment from x0 to the local minimum, the walk follows the way the peg
+    goes: a rotate-back step can lift the peg onto a ridge it then leaves sideways."""
+    q = np.asarray(x0, dtype=float)
+    zq = float(fine_z(scene, q)[0])
+    rho, path, held = float(step_mm), 0.0, False
+    for _ in range(max_moves):
+        if rho < xtol or not math.isfinite(zq):
+            break
+        zp = fine_z(scene, q + rho * _DIRS16)
+        k = int(np.argmin(zp))
+        if not zp[k] < zq - 1e-12:
+            rho, held = rho / 2.0, False
+            continue
+        descent = (zq - zp[k]) / rho
+        left, right = (zp[(k + 4) % 16] - zq) / rho, (zp[(k - 4) % 16] - zq) / rho
+        if not bool(slides(np.array([descent]), np.array([left]), np.array([right]), friction)[0]):
+            rho, held = rho / 2.0, True
+            continue
+        q, zq, path = q + rho * _DIRS16[k], float(zp[k]), path + rho
+    return q, zq, path, held
 
 
 _REFINE_RING = np.vstack([[0.0, 0.0], _DIRS16, 0.5 * _DIRS16[::2], 0.25 * _DIRS16[::2]])
@@ -362,6 +431,18 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     if not basin[ti, tj]:
         return fail("the stable point is not reached from its own neighbourhood", sp, depth, grid)
     cap, capped = _capture_radius(scene, grid, stuck, lo_off, friction)
+    about = "the hole axis"
+    if cap <= h and _rests_flat(scene, np.array([cx, cy])):
+        # The basin need not hold the hole axis: a polygon end face nearly as wide as the mouth
+        # rests flat on the top face on two corners when L_p is over the axis (z* level about
+        # it: no push moves it, whatever the friction). The starts the robot can be aimed at
+        # are then the basin's largest inscribed disc (the program aims there:
+        # cspace.plan.approach_xy), less the two cells the grid blurs. (A start on a slope that
+        # friction holds is not this case: the region then has no ARIE at this tilt.)
+        r_in, (ax, ay) = inscribed_disc(grid)
+        if r_in > cap:
+            cap, capped = r_in, False
+            about = f"L_p = ({ax + lo_off[0]:.3f}, {ay + lo_off[1]:.3f}) mm (the basin's widest part)"
     if cap <= h:
         why = (f"with friction mu = {friction:g} the push sticks: no start away from the stable "
                "point reaches it" if friction > 0 else "the basin does not contain the hole axis")
@@ -369,10 +450,32 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     kind = ("held at the mouth, other parts against the bore walls" if against_wall
             else "three-point contact")
     reason = (f"strict stable point ({kind}) reached from every start whose lowest "
-              f"point lies within {cap:.3f} mm of the hole axis")
+              f"point lies within {cap:.3f} mm of {about}")
     if capped:
         reason += " (capture radius limited by the analysed window)"
     return RegionTest(True, reason, sp, depth, cap, lo_off, grid)
+
+
+def _rests_flat(scene: Scene, q: np.ndarray) -> bool:
+    """z* is level (to 1e-9 mm) 10 um about O_p = ``q``: the peg rests on flat faces there."""
+    z = fine_z(scene, np.vstack([q, q + 1e-2 * _DIRS16]))
+    return bool(np.isfinite(z).all() and np.abs(z[1:] - z[0]).max() <= 1e-9)
+
+
+def inscribed_disc(grid: HeightGrid) -> tuple[float, tuple[float, float]]:
+    """The largest disc of O_p starts inside the basin of ``grid``: (radius, centre), mm, hole
+    frame -- the radius less two grid cells (the grid blurs the basin's edge by a cell, and a
+    disc's centre is a cell centre). The one rule for "where can the robot be aimed":
+    :func:`arie_cli.cspace.plan.approach_xy` aims at a cell this radius is measured from."""
+    from arie_cli.cspace.plan import distance_to_outside
+
+    xs, ys = np.asarray(grid.xs), np.asarray(grid.ys)
+    h = float(xs[1] - xs[0])
+    if not grid.basin.any():
+        return 0.0, (float(xs[0]), float(ys[0]))
+    d = distance_to_outside(np.asarray(grid.basin, dtype=bool)) * h
+    i, j = np.unravel_index(int(np.argmax(d)), d.shape)
+    return max(0.0, float(d[i, j]) - 2.0 * h), (float(xs[j]), float(ys[i]))
 
 
 def _capture_radius(scene: Scene, grid: HeightGrid, stuck: np.ndarray, lo_off, friction: float

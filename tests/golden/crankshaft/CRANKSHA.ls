@@ -106,7 +106,7 @@ P[6]{
 P[7]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .000  mm,	Y =      .158  mm,	Z =    -1.193  mm,
+	X =      .000  mm,	Y =      .159  mm,	Z =    -1.193  mm,
 	W =    13.439 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[8]{

@@ -112,13 +112,13 @@ P[7]{
 P[8]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.018  mm,	Y =     3.970  mm,	Z =   -27.450  mm,
+	X =      .000  mm,	Y =     3.977  mm,	Z =   -27.450  mm,
 	W =    11.520 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[9]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.037  mm,	Y =     3.903  mm,	Z =   -28.120  mm,
+	X =      .000  mm,	Y =     3.908  mm,	Z =   -28.120  mm,
 	W =     9.600 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[10]{
