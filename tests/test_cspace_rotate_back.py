@@ -80,3 +80,36 @@ def test_descend_reaches_the_stable_point_and_friction_holds_it(square_in_round)
     # a friction coefficient above every slope on the way: the peg does not move
     q2, z2, path2, held2 = descend(sc, start, 50.0)
     assert held2 and path2 == 0.0 and np.allclose(q2, start)
+
+
+def test_yaw_period_is_the_outlines_rotational_symmetry():
+    from arie_cli.cspace.analysis import yaw_period_deg
+    from arie_cli.cspace.testing import polygon_section
+    from arie_cli.features.model import Section
+
+    assert yaw_period_deg(polygon_section(4, 4.0)) == pytest.approx(90.0)
+    assert yaw_period_deg(polygon_section(3, 4.0, phase_deg=10.0)) == pytest.approx(120.0)
+    assert yaw_period_deg(polygon_section(6, 4.0)) == pytest.approx(60.0)
+    rect = Section(kind="convex_polygon", vertices=4, circumradius_mm=5.0, inradius_mm=3.0,
+                   outline=((4.0, -3.0), (4.0, 3.0), (-4.0, 3.0), (-4.0, -3.0)))
+    assert yaw_period_deg(rect) == pytest.approx(180.0)
+    kite = Section(kind="convex_polygon", vertices=4, circumradius_mm=5.0, inradius_mm=1.0,
+                   outline=((5.0, 0.0), (0.0, 2.0), (-1.0, 0.0), (0.0, -2.0)))
+    assert yaw_period_deg(kite) == pytest.approx(360.0)
+
+
+def test_polygon_in_round_bore_yaw_holds_its_capture_over_the_yaw_error(square_in_round):
+    """The yaw the analysis holds a square in a round bore at: the capture it reports holds at
+    that yaw and at +- the orientation uncertainty (tested again here, independently)."""
+    import re
+
+    res = analyze_region(square_in_round, friction=0.1, uncertainty_deg=1.5)
+    m = re.search(r"held at yaw ([\d.]+) deg .* ([\d.]+) mm\)", res.tilt_reason)
+    assert m, res.tilt_reason
+    yaw, worst = float(m.group(1)), float(m.group(2))
+    assert res.yaw_deg == pytest.approx(yaw)
+    hole, peg = HoleModel.from_features(square_in_round.hole), PegModel.from_features(square_in_round.peg)
+    for dy in (-1.5, 0.0, 1.5):
+        r = region_test(Scene(hole, peg, Orientation(res.tilt_axis, res.tilt_deg, yaw + dy)), friction=0.1)
+        assert r.exists and r.capture_radius_mm >= worst - 1e-6, (dy, r.reason)
+    assert worst >= math.sqrt(2.0) * 0.5

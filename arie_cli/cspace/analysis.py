@@ -37,6 +37,9 @@ _MAX_TILT_TRY_DEG = RANGES["tilt_deg"].hi    # the largest tilt Algorithm 1 trie
 # library adjacent samples differ by 4e-3 mm or more), and that search goes on to
 # _YAW_FINE_XTOL_MM wherever two depths the decision compares are within _YAW_TIE_MM.
 _YAW_XTOL_MM, _YAW_FINE_XTOL_MM, _YAW_TIE_MM = 1e-4, 1e-6, 2e-3
+# A polygon peg in a round bore: yaws scanned over the outline's period, and how many of the best
+# are tested again at +- the orientation uncertainty (see _best_yaw).
+_YAW_SCAN_N, _YAW_SCAN_KEEP = 12, 3
 
 
 def _r(x: float | None, nd: int = _ND):
@@ -289,9 +292,11 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
         peg = setup.peg
         found = None
         yaw_free = bore.kind == "round" and sec.kind != "round"
-        n_sides = sec.vertices or len(sec.outline) or 0
+        best_yaw = _best_yaw(setup, stage, t, tilt_axis, sec) if yaw_free else None
+        if best_yaw is not None and stage == stages[0]:
+            why = reason0 = f"{why}; {best_yaw[1]}"
         for o in _candidates(t, tilt_axis, mt, polygon or not _round_pair(pair),
-                             180.0 / n_sides if yaw_free and n_sides >= 3 else None,
+                             None if best_yaw is None else best_yaw[0],
                              larger_tilts=tilt_deg is None):
             say(f"stage {stage}: R^3 region at tilt {o.tilt_deg:.2f} deg about {o.tilt_axis}")
             setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {o.tilt_deg:.2f} deg")
@@ -335,16 +340,17 @@ def _round_pair(pair: PairFeatures) -> bool:
 
 
 def _candidates(t: float, axis: str, min_tilt: float, try_other_axis: bool,
-                half_turn: float | None = None, larger_tilts: bool = True):
-    """Orientations tried for one stage: the chosen one, then the other axis (non-round pairs),
-    a yaw of half a corner pitch (a polygon peg in a round hole), then larger tilts (a tilt too
-    small to hold a three-point contact, or a sticking push) -- not when the tilt was forced
-    (--tilt): a forced tilt is kept or the stage has no ARIE."""
+                best_yaw: float | None = None, larger_tilts: bool = True):
+    """Orientations tried for one stage: a polygon peg in a round hole first at the yaw of the
+    largest worst-case capture (:func:`_best_yaw`), then the chosen tilt at yaw 0, the other
+    axis (non-round pairs), then larger tilts (a tilt too small to hold a three-point contact,
+    or a sticking push) -- not when the tilt was forced (--tilt): a forced tilt is kept or the
+    stage has no ARIE."""
+    if best_yaw is not None:
+        yield Orientation(axis, t, best_yaw)
     yield Orientation(axis, t, 0.0)
     if try_other_axis:
         yield Orientation("y" if axis == "x" else "x", t, 0.0)
-    if half_turn is not None:
-        yield Orientation(axis, t, half_turn)
     if not larger_tilts:
         return
     seen = {round(t, 6)}
@@ -354,6 +360,60 @@ def _candidates(t: float, axis: str, min_tilt: float, try_other_axis: bool,
             continue
         seen.add(round(tt, 6))
         yield Orientation(axis, tt, 0.0)
+
+
+def yaw_period_deg(section) -> float:
+    """The turn about the peg axis that maps ``section``'s outline onto itself (deg): 360 / m for
+    the largest rotational symmetry order m of its corners (a rectangle 180, a regular n-gon
+    360 / n), 360 without symmetry. The one place the yaw period of a polygon is decided."""
+    pts = np.asarray(section.outline, dtype=float)
+    k = len(pts)
+    if k < 2:
+        return 360.0
+    tol = 1e-6 * max(1.0, float(np.abs(pts).max()))
+    for m in range(k, 1, -1):
+        if k % m:
+            continue
+        a = 2.0 * math.pi / m
+        rot = pts @ np.array([[math.cos(a), math.sin(a)], [-math.sin(a), math.cos(a)]])
+        d = np.linalg.norm(rot[:, None, :] - pts[None, :, :], axis=2).min(axis=1)
+        if d.max() <= tol:
+            return 360.0 / m
+    return 360.0
+
+
+def _best_yaw(setup: "_Setup", stage: int, t: float, axis: str, sec) -> tuple[float, str] | None:
+    """A polygon peg in a round bore may be held at any yaw about its own axis (the bore does
+    not care): the yaw of the largest worst-case capture at tilt ``t``. The R^3 region is tested
+    at _YAW_SCAN_N yaws over the outline's period; the best _YAW_SCAN_KEEP of them (capture
+    covering the position uncertainty) are tested again at +- the orientation uncertainty (the
+    robot's yaw error turns the peg about its axis the same way), and the one whose smallest
+    capture over the three is largest wins. None when no yaw has a covering ARIE."""
+    period = yaw_period_deg(sec)
+    need = math.sqrt(2.0) * setup.uncertainty_mm
+
+    def cap(y: float) -> float:
+        setup.clock.check(f"stage {stage + 1}, the yaw of the tilt at {t:.2f} deg")
+        y = float(round(y % period, 9))
+        test = _region_test(setup.tests, Scene(setup.hole, setup.peg, Orientation(axis, t, y)),
+                            setup.friction, stage)
+        return float(test.capture_radius_mm or 0.0) if test.exists else 0.0
+
+    setup.say(f"stage {stage}: yaw of the tilt (the bore is round)")
+    scan = [(cap(k * period / _YAW_SCAN_N), k * period / _YAW_SCAN_N) for k in range(_YAW_SCAN_N)]
+    top = sorted((c, y) for c, y in scan if c >= need)[::-1][:_YAW_SCAN_KEEP]
+    best = None
+    for c, y in top:
+        u = setup.uncertainty_deg
+        worst = min(c, cap(y - u), cap(y + u)) if u > 0 else c
+        if worst >= need and (best is None or worst > best[0] + 1e-9):
+            best = (worst, y)
+    if best is None:
+        return None
+    worst, y = best
+    return y, (f"held at yaw {y:.1f} deg about the peg axis (of {_YAW_SCAN_N} yaws over its "
+               f"{period:g} deg period, the largest capture at every yaw within +-"
+               f"{setup.uncertainty_deg:g} deg: {worst:.3f} mm)")
 
 
 def _covers(e: RegionEntry, uncertainty_mm: float) -> RegionEntry:

@@ -432,17 +432,14 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
         return fail("the stable point is not reached from its own neighbourhood", sp, depth, grid)
     cap, capped = _capture_radius(scene, grid, stuck, lo_off, friction)
     about = "the hole axis"
-    if cap <= h and _rests_flat(scene, np.array([cx, cy])):
-        # The basin need not hold the hole axis: a polygon end face nearly as wide as the mouth
-        # rests flat on the top face on two corners when L_p is over the axis (z* level about
-        # it: no push moves it, whatever the friction). The starts the robot can be aimed at
-        # are then the basin's largest inscribed disc (the program aims there:
-        # cspace.plan.approach_xy), less the two cells the grid blurs. (A start on a slope that
-        # friction holds is not this case: the region then has no ARIE at this tilt.)
-        r_in, (ax, ay) = inscribed_disc(grid)
-        if r_in > cap:
-            cap, capped = r_in, False
-            about = f"L_p = ({ax + lo_off[0]:.3f}, {ay + lo_off[1]:.3f}) mm (the basin's widest part)"
+    # The basin need not hold the hole axis: a polygon end face nearly as wide as the mouth rests
+    # flat on the top face on two corners, or on a slope friction holds, when L_p is over the
+    # axis. The robot can then still be aimed at the basin's largest inscribed disc (less the two
+    # cells the grid blurs; cspace.plan.approach_xy aims there): that disc is the capture.
+    r_in, (ax, ay) = inscribed_disc(grid) if cap <= h else (0.0, (0.0, 0.0))
+    if r_in > cap:
+        cap, capped = r_in, False
+        about = f"L_p = ({ax + lo_off[0]:.3f}, {ay + lo_off[1]:.3f}) mm (the basin's widest part)"
     if cap <= h:
         why = (f"with friction mu = {friction:g} the push sticks: no start away from the stable "
                "point reaches it" if friction > 0 else "the basin does not contain the hole axis")
@@ -454,12 +451,6 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     if capped:
         reason += " (capture radius limited by the analysed window)"
     return RegionTest(True, reason, sp, depth, cap, lo_off, grid)
-
-
-def _rests_flat(scene: Scene, q: np.ndarray) -> bool:
-    """z* is level (to 1e-9 mm) 10 um about O_p = ``q``: the peg rests on flat faces there."""
-    z = fine_z(scene, np.vstack([q, q + 1e-2 * _DIRS16]))
-    return bool(np.isfinite(z).all() and np.abs(z[1:] - z[0]).max() <= 1e-9)
 
 
 def inscribed_disc(grid: HeightGrid) -> tuple[float, tuple[float, float]]:
