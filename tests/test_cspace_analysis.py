@@ -26,7 +26,10 @@ def test_json_contract_and_determinism(crank0):
     assert set(j) == KEYS
     assert set(j["rotate_back"]) >= {"steps", "step_deg", "stable_points_mm"}
     e0 = j["arie"][0]
-    assert set(e0) == ENTRY_KEYS and e0["subspace"] == ["x", "y", "z"] and e0["stage"] == 0
+    # the first stage's region also reports its worst case over the orientation errors
+    assert set(e0) == ENTRY_KEYS | {"stable_point_spread_mm", "worst_case"}
+    assert e0["subspace"] == ["x", "y", "z"] and e0["stage"] == 0
+    assert e0["worst_case"]["orientations"] == 8          # a round peg: no yaw, 4 corners + 4 extremes
     assert set(e0["fixed"]) == {"tilt_axis", "tilt_deg", "yaw_deg"}
     again = analyze_region(round_pair(9.75, 9.80, peg_length=24.0), friction=0.0).to_json()
     assert json.dumps(j, sort_keys=True) == json.dumps(again, sort_keys=True)

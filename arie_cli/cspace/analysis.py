@@ -63,6 +63,11 @@ class RegionEntry:
     yaw_capture_deg: tuple[float, float] | None = None   # (theta_z, z): yaw range that converges
     lowest_offset_mm: tuple[float, float, float] | None = None   # L_p - O_p
     grid: HeightGrid | None = field(default=None, compare=False, repr=False)
+    # over the orientation uncertainty (cspace.uncertainty; the first stage's R^3 ARIE only):
+    stable_point_spread_mm: float | None = None      # largest move of the stable point
+    worst_error_deg: tuple[float, float, float] | None = None   # the error limiting the capture
+    errors_checked: int = 0
+    error_points: tuple = field(default=(), compare=False, repr=False)   # ((error, O_p), ...)
 
     def to_json(self) -> dict:
         d = {"subspace": list(self.subspace),
@@ -75,6 +80,11 @@ class RegionEntry:
              "capture_radius_mm": _r(self.capture_radius_mm)}
         if self.yaw_capture_deg is not None:
             d["yaw_capture_deg"] = [_r(v) for v in self.yaw_capture_deg]
+        if self.errors_checked:
+            d["stable_point_spread_mm"] = _r(self.stable_point_spread_mm)
+            d["worst_case"] = {"orientations": self.errors_checked,
+                               "limiting_error_deg": None if self.worst_error_deg is None else
+                               [_r(v) for v in self.worst_error_deg]}
         return d
 
 
@@ -306,7 +316,7 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
             if found is None and e.exists and chosen:
                 e = _back_project(e, scene, chosen[-1][0], friction)
             elif e.exists and not chosen:
-                e = _covers(e, uncertainty_mm)
+                e = _covers(_robust(setup, e, stage), uncertainty_mm)
             entries.append(e)
             if e.exists:
                 found = (e, scene)
@@ -321,16 +331,16 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
     return _Chain(entries, chosen, min_tilt0, tilt0, reason0)
 
 
-def _region_test(tests: dict, scene: Scene, friction: float, layer: int) -> RegionTest:
+def _region_test(tests: dict, scene: Scene, friction: float, layer: int, coarse: bool = False) -> RegionTest:
     """test_region of ``scene``, done once per (peg and hole model, orientation, friction,
     layer) in one analysis: the yaw subspace's test at its deepest yaw is usually the test of
     the stage's own orientation (yaw 0), already done by the stage's search."""
     o = scene.orientation
     key = (id(scene.hole), id(scene.peg_model), o.tilt_axis, float(o.tilt_deg), float(o.yaw_deg),
-           float(friction), int(layer))
+           tuple(float(a) for a in o.error_deg), float(friction), int(layer), bool(coarse))
     got = tests.get(key)
     if got is None:
-        got = tests[key] = (scene, test_region(scene, friction=friction, layer=layer))   # the scene keeps the ids alive
+        got = tests[key] = (scene, test_region(scene, friction=friction, layer=layer, coarse=coarse))   # the scene keeps the ids alive
     return got[1]
 
 
@@ -414,6 +424,45 @@ def _best_yaw(setup: "_Setup", stage: int, t: float, axis: str, sec) -> tuple[fl
     return y, (f"held at yaw {y:.1f} deg about the peg axis (of {_YAW_SCAN_N} yaws over its "
                f"{period:g} deg period, the largest capture at every yaw within +-"
                f"{setup.uncertainty_deg:g} deg: {worst:.3f} mm)")
+
+
+def _robust(setup: "_Setup", e: RegionEntry, stage: int) -> RegionEntry:
+    """The first stage's ARIE over the orientation uncertainty (cspace.uncertainty): every error
+    of the set must give an ARIE, the basin the program aims into becomes their intersection and
+    the capture the worst case. A round peg's yaw changes nothing (symmetry): it is not drawn."""
+    from dataclasses import replace
+
+    from arie_cli.cspace.uncertainty import error_set, fmt_error, over_errors
+
+    yaw = setup.pair.peg.layers[stage].section.kind != "round"
+    errors = error_set(setup.uncertainty_deg, yaw)
+    if not errors or e.grid is None:
+        return e
+
+    def test_at(err):
+        setup.clock.check(f"stage {stage + 1}, the region at the orientation error {fmt_error(err)}")
+        o = Orientation(e.tilt_axis, e.tilt_deg, e.yaw_deg, err)
+        return _region_test(setup.tests, Scene(setup.hole, setup.peg, o), setup.friction, stage, coarse=True)
+
+    setup.say(f"stage {stage}: the region over {len(errors)} orientation errors")
+    rob = over_errors(e, test_at, errors, math.sqrt(2.0) * setup.uncertainty_mm)
+    common = dict(stable_point_spread_mm=rob.spread_mm, worst_error_deg=rob.limiting_error_deg,
+                  errors_checked=rob.checked, error_points=rob.stable_points)
+    u = setup.uncertainty_deg
+    box = f"+-{u:g} deg (the corners and axis extremes of the box{', yaw included' if yaw else ''})"
+    if rob.basin is None:        # some error's region is no ARIE: reported, the plan is nominal
+        return replace(e, reason=f"{e.reason}; over the orientation errors within {box}: {rob.failed} "
+                       "(reported, not decided on: see cspace.uncertainty)", **common)
+    g = e.grid
+    worst = rob.worst_capture_mm
+    text = (f"over {rob.checked} orientation errors within {box} every region is an ARIE, the "
+            f"stable point moves up to {rob.spread_mm:.3f} mm and the starts that reach it at "
+            f"every one leave {worst:.3f} mm (limited by the error {fmt_error(rob.limiting_error_deg)})")
+    if rob.failed:               # the common basin is too small to aim into: aim at the nominal one
+        return replace(e, reason=f"{e.reason}; {text}: less than the position uncertainty needs, "
+                       "so the approach is aimed for the nominal orientation", **common)
+    return replace(e, grid=HeightGrid(g.xs, g.ys, g.z, rob.basin),
+                   reason=f"{e.reason}; {text}: the approach is aimed into that common basin", **common)
 
 
 def _covers(e: RegionEntry, uncertainty_mm: float) -> RegionEntry:

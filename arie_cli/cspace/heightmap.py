@@ -32,14 +32,29 @@ _CACHE_ELEMS = 6_000          # samples x points per lower_sep call of the sampl
 
 @dataclass(frozen=True)
 class Orientation:
-    """Peg orientation in the hole frame: tilt about X_h or Y_h (deg) after yaw about Z_p (deg)."""
+    """Peg orientation in the hole frame: tilt about X_h or Y_h (deg) after yaw about Z_p (deg),
+    and the robot's orientation error ``error_deg`` = (dw, dp, dr) about the peg's own axes,
+    applied as the simulator applies it: Rot = R(tilt, yaw) @ Rz(dr) Ry(dp) Rx(dw)."""
 
     tilt_axis: str = "x"
     tilt_deg: float = 0.0
     yaw_deg: float = 0.0
+    error_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def matrix(self) -> np.ndarray:
-        return rotation(self.tilt_axis, math.radians(self.tilt_deg), math.radians(self.yaw_deg))
+        r = rotation(self.tilt_axis, math.radians(self.tilt_deg), math.radians(self.yaw_deg))
+        if not any(self.error_deg):
+            return r
+        w, p, z = (math.radians(float(a)) for a in self.error_deg)
+        rx = np.array([[1, 0, 0], [0, math.cos(w), -math.sin(w)], [0, math.sin(w), math.cos(w)]])
+        ry = np.array([[math.cos(p), 0, math.sin(p)], [0, 1, 0], [-math.sin(p), 0, math.cos(p)]])
+        rz = np.array([[math.cos(z), -math.sin(z), 0], [math.sin(z), math.cos(z), 0], [0, 0, 1]])
+        return r @ rz @ ry @ rx
+
+    @property
+    def axis_tilt_deg(self) -> float:
+        """The angle between the peg axis Z_p and Z_h (deg): the tilt, the error included."""
+        return math.degrees(math.acos(max(-1.0, min(1.0, float(self.matrix()[2, 2])))))
 
 
 class Scene:
@@ -50,7 +65,7 @@ class Scene:
         self.peg: PosedPeg = peg.posed(orientation.matrix())
         kmax = max([f.chamfer_d / f.chamfer_w for f in hole.faces if f.chamfer_of is not None],
                    default=0.0)
-        self._use_top_circles = kmax * math.tan(math.radians(abs(orientation.tilt_deg))) >= 1.0
+        self._use_top_circles = kmax * math.tan(math.radians(orientation.axis_tilt_deg)) >= 1.0
 
     @classmethod
     def from_pair(cls, pair: PairFeatures, orientation: Orientation,

@@ -370,9 +370,12 @@ def _minnorm_slope(u: np.ndarray, d: np.ndarray) -> np.ndarray:
 
 
 def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
-                window_mm: float | None = None, layer: int = 0) -> RegionTest:
+                window_mm: float | None = None, layer: int = 0, coarse: bool = False) -> RegionTest:
     """Decide whether the R^3 region at the scene's orientation is an ARIE (see module doc).
-    ``layer``: the peg layer whose lower end must be held at the mouth (the stage)."""
+    ``layer``: the peg layer whose lower end must be held at the mouth (the stage).
+    ``coarse``: the stable point to CSPACE_ROTATE_BACK_XTOL_MM instead of the vertex to
+    CSPACE_REFINE_XTOL_MM (a third of the cost; the worst-case analysis over the orientation
+    errors reports the spread of the stable point, not a pose a program moves to)."""
     low = scene.peg.lowest_point()
     lo_off = (float(low[0]), float(low[1]), float(low[2]))
     hw = window_mm if window_mm is not None else scene.hole.mouth.rmax * (1.0 + CSPACE_GRID_MARGIN)
@@ -395,7 +398,8 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     if z[i, j] >= np.max(z) - CSPACE_STRICT_RISE_MM:
         return fail("z* is flat over the whole window: the peg rests on the top face")
     x0 = np.array([xs[j], ys[i]])
-    q, zq = refine_min(scene, x0, 1.5 * h)
+    xtol = CSPACE_ROTATE_BACK_XTOL_MM if coarse else CSPACE_REFINE_XTOL_MM
+    q, zq = refine_min(scene, x0, 1.5 * h, xtol=xtol, planes=not coarse)
     sp = (float(q[0]), float(q[1]), float(zq))
     depth = -(zq + lo_off[2])
     if abs(q[0] - cx) > hw - 2 * h or abs(q[1] - cy) > hw - 2 * h:
@@ -406,7 +410,7 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
         if ring.min() >= -1e-9:
             break
         q, zq = refine_min(scene, q + _STRICT_PROBE_MM * _DIRS16[int(np.argmin(ring))],
-                           2.0 * _STRICT_PROBE_MM)
+                           2.0 * _STRICT_PROBE_MM, xtol=xtol, planes=not coarse)
         with np.errstate(invalid="ignore"):
             ring = fine_z(scene, q + _STRICT_PROBE_MM * _DIRS16) - zq
     sp = (float(q[0]), float(q[1]), float(zq))

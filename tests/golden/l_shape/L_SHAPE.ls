@@ -74,19 +74,19 @@ CONTROL_CODE	= 00000000 00000000;
 P[1]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -1.099  mm,	Y =      .207  mm,	Z =    50.000  mm,
+	X =    -2.270  mm,	Y =      .792  mm,	Z =    50.000  mm,
 	W =      .000 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[2]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -1.099  mm,	Y =      .207  mm,	Z =    50.000  mm,
+	X =    -2.270  mm,	Y =      .792  mm,	Z =    50.000  mm,
 	W =      .000 deg,	P =    19.199 deg,	R =      .000 deg
 };
 P[3]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -1.099  mm,	Y =      .207  mm,	Z =     7.830  mm,
+	X =    -2.270  mm,	Y =      .792  mm,	Z =     7.830  mm,
 	W =      .000 deg,	P =    19.199 deg,	R =      .000 deg
 };
 P[4]{
