@@ -46,15 +46,24 @@ def test_errors_depend_on_seed_and_index_only():
     assert max(xs) > 0.45 and min(xs) < -0.45 and abs(sum(xs) / len(xs)) < 0.05
 
 
-def _result(verdict, t=None, f=1.0):
-    return TrialResult(verdict, 5.0, t, f, 0.0, (0.0, 0.0, 0.0), 0.0, InitialError())
+def _result(verdict, t=None, f=1.0, where=""):
+    return TrialResult(verdict, 5.0, t, f, 0.0, (0.0, 0.0, 0.0), 0.0, InitialError(), stopped_at=where)
+
+
+def test_summary_says_where_the_failures_stopped():
+    s = summarize([_result("inserted", 4.0, where="depth_check (stage 1)"),
+                   _result("jammed", where="rotate_back (stage 1)"),
+                   _result("jammed", where="rotate_back (stage 1)"),
+                   _result("slipped_off", where="depth_check (stage 2)")])
+    assert s.to_dict()["stopped_at"] == {"jammed at rotate_back (stage 1)": 2,
+                                         "slipped_off at depth_check (stage 2)": 1}
 
 
 def test_summary_counts_modes_and_median_of_successes():
     s = summarize([_result("inserted", 4.0, 3.0), _result("inserted", 6.0, 9.0), _result("jammed", f=20.0),
                    _result("inserted", 5.0), _result("slipped_off")])
     d = s.to_dict()
-    assert set(d) == {"trials", "successes", "failures", "max_force_n", "median_time_s"}
+    assert set(d) == {"trials", "successes", "failures", "stopped_at", "max_force_n", "median_time_s"}
     assert d["trials"] == 5 and d["successes"] == 3
     assert d["failures"] == {m: (1 if m in ("jammed", "slipped_off") else 0) for m in FAILURE_MODES}
     assert d["max_force_n"] == 20.0 and d["median_time_s"] == 5.0
@@ -149,7 +158,8 @@ def test_cli_json_is_deterministic_and_has_the_issue_keys(program, tmp_path):
     assert set(d) == {"strategy", "seed", "settings"} and d["seed"] == 3
     assert set(d["strategy"]) == {"intuitive"}
     s = d["strategy"]["intuitive"]
-    assert set(s) == {"trials", "successes", "failures", "max_force_n", "median_time_s"}
+    assert set(s) == {"trials", "successes", "failures", "stopped_at", "max_force_n", "median_time_s"}
+    assert sum(s["stopped_at"].values()) == 2 - s["successes"]
     assert s["trials"] == 2 and 0 <= s["successes"] <= 2
     assert sum(s["failures"].values()) == 2 - s["successes"]
     b = _cli(*args, "--workers", "2")

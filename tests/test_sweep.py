@@ -174,7 +174,7 @@ def test_json_entry_per_cell_with_trials_successes_and_parameters():
                          "clearance_delta_mm": [0.0]}
     e0, e1 = d["cells"]
     assert set(e0) == {"cell", "strategy", *AXES, "clearance_mm", "seed", "trials", "successes",
-                       "failures", "max_force_n", "median_time_s", "ratio", "wilson95", "failure_mode",
+                       "failures", "stopped_at", "max_force_n", "median_time_s", "ratio", "wilson95", "failure_mode",
                        "tilt_deg", "design_error"}
     assert (e0["trials"], e0["successes"], e0["ratio"], e0["failure_mode"]) == (4, 3, 0.75, "jammed")
     assert e0["wilson95"] == [pytest.approx(0.3006, abs=1e-4), pytest.approx(0.9544, abs=1e-4)]

@@ -91,12 +91,13 @@ class TrialResult:
     error: InitialError
     message: str = ""
     series: Series | None = None
+    stopped_at: str = ""             # the program step the trial ended in: "<kind> (stage n)"
 
     def to_dict(self) -> dict:
         return {"verdict": self.verdict, "time_s": self.time_s, "time_to_insert_s": self.time_to_insert_s,
                 "max_force_n": self.max_force_n, "max_penetration_mm": self.max_penetration_mm,
                 "final_op_mm": list(self.final_op_mm), "final_tilt_deg": self.final_tilt_deg,
-                "error": self.error.to_dict(), "message": self.message}
+                "error": self.error.to_dict(), "message": self.message, "stopped_at": self.stopped_at}
 
 
 class _Stop(Exception):
@@ -132,6 +133,7 @@ class Executor:
         self.max_time_s = max(settings.max_time_s, 2.0 * nominal_duration_s(strategy) + 5.0)
         self.stall_ref: tuple[float, float] | None = None   # (t, z) of the last progress
         self._last_commanded: ir.Pose | None = None   # the program's last commanded pose
+        self.current_step: ir.Step | None = None      # the step running (where a trial stops)
         self.pen_tol_mm = settings.penetration_tol_mm if settings.penetration_tol_mm is not None \
             else max(tol.SIM_PENETRATION_TOL_MM, tol.SIM_TRIAL_PENETRATION_FRACTION * pair.clearance_mm / 2.0)
 
@@ -218,6 +220,7 @@ class Executor:
         steps = self.strategy.steps
         placed = False
         for i, step in enumerate(steps):
+            self.current_step = step
             if isinstance(step, (ir.Approach, ir.Tilt, ir.SlowDown)):
                 self.teleport(step.target)
                 placed = True
@@ -397,8 +400,10 @@ class Executor:
         tti = None
         if verdict == "inserted" and self.t_contact_phase is not None:
             tti = self.t - self.t_contact_phase
+        cur = self.current_step
+        where = "" if cur is None else f"{cur.kind} (stage {cur.stage})"
         return TrialResult(verdict, self.t, tti, self.max_force, max(self.max_pen, st.penetration_mm),
-                           st.op_mm, st.tilt_deg, self.error, message, self.series)
+                           st.op_mm, st.tilt_deg, self.error, message, self.series, where)
 
 
 def nominal_duration_s(strategy: ir.Strategy) -> float:

@@ -54,6 +54,7 @@ class Summary:
     max_force_n: float
     median_time_s: float | None
     results: tuple[TrialResult, ...]
+    stopped_at: dict[str, int] | None = None     # "<verdict> at <step kind> (stage n)" -> trials
 
     @property
     def ratio(self) -> float:
@@ -66,6 +67,7 @@ class Summary:
     def to_dict(self) -> dict:
         """The issue's JSON keys, exactly."""
         return {"trials": self.trials, "successes": self.successes, "failures": dict(self.failures),
+                "stopped_at": dict(self.stopped_at or {}),
                 "max_force_n": _r(self.max_force_n), "median_time_s": _r(self.median_time_s)}
 
 
@@ -79,9 +81,15 @@ def summarize(results: list[TrialResult]) -> Summary:
         if r.verdict != "inserted":
             fails[r.verdict] += 1
     times = [r.time_to_insert_s for r in results if r.verdict == "inserted" and r.time_to_insert_s is not None]
+    where: dict[str, int] = {}
+    for r in results:
+        if r.verdict != "inserted":
+            k = f"{r.verdict} at {r.stopped_at or 'the start'}"
+            where[k] = where.get(k, 0) + 1
     return Summary(len(results), sum(r.verdict == "inserted" for r in results), fails,
                    max((r.max_force_n for r in results), default=0.0),
-                   statistics.median(times) if times else None, tuple(results))
+                   statistics.median(times) if times else None, tuple(results),
+                   dict(sorted(where.items())))
 
 
 # --- worker processes: the strategy goes to each worker once (pool initializer), each job is

@@ -45,6 +45,10 @@ class Report:
             lines.append(f"  {name:<10} {s.successes:>4} / {s.trials:<3} {100 * s.ratio:>6.1f}%  "
                          f"[{100 * lo:5.1f}, {100 * hi:5.1f}] % {s.max_force_n:>8.2f} N "
                          f"{med:>12}  {fails}")
+        for name, s in self.summaries.items():
+            if s.stopped_at:
+                lines.append(f"  {name} failures stopped in: "
+                             + ", ".join(f"{k} x{v}" for k, v in s.stopped_at.items()))
         return "\n".join(lines)
 
 
