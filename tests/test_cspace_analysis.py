@@ -52,18 +52,12 @@ def test_tilt_choice_names_the_deciding_bound(crank0):
     assert "uncertainty" in choose_tilt(1.0, 0.0, 3.0)[1]
     # ... but at mu 0.2 the valley towards the three-point contact (both chord ends on the
     # rim, floor slope ~0.3 between walls of slope ~3) squeezes the peg: friction ~2.7 mu
-    # stops it (the simulator agrees, test_sim_validation), so L_p over the hole axis is no
-    # start that converges; the capture is then the basin's widest disc, off the axis, where
-    # the program aims (plan.approach_xy), and it is smaller than the axis-centred one at mu 0.1
-    sc = Scene.from_pair(round_pair(9.75, 9.80), Orientation("x", t))
-    stick = region_test(sc, friction=0.2)
-    g = stick.grid
-    lo = stick.lowest_offset_mm
-    i = int(round((-lo[1] - g.ys[0]) / (g.ys[1] - g.ys[0])))
-    j = int(round((-lo[0] - g.xs[0]) / (g.xs[1] - g.xs[0])))
-    assert not g.basin[i, j]                                   # the axis start sticks
-    assert stick.exists and "widest part" in stick.reason
-    assert 0.0 < stick.capture_radius_mm < region_test(sc, friction=0.1).capture_radius_mm
+    # stops it (the simulator agrees, test_sim_validation), so Algorithm 1 raises the tilt
+    stick = region_test(Scene.from_pair(round_pair(9.75, 9.80), Orientation("x", t)),
+                        friction=0.2)
+    assert not stick.exists and "sticks" in stick.reason
+    raised = analyze_region(round_pair(9.75, 9.80), friction=0.2)
+    assert raised.exists and raised.tilt_deg > t + 5.0 and "raised to" in raised.tilt_reason
 
 
 def test_rotate_back_schedule(crank0):

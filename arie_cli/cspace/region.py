@@ -437,10 +437,15 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     cap, capped = _capture_radius(scene, grid, stuck, lo_off, friction)
     about = "the hole axis"
     # The basin need not hold the hole axis: a polygon end face nearly as wide as the mouth rests
-    # flat on the top face on two corners, or on a slope friction holds, when L_p is over the
-    # axis. The robot can then still be aimed at the basin's largest inscribed disc (less the two
-    # cells the grid blurs; cspace.plan.approach_xy aims there): that disc is the capture.
-    r_in, (ax, ay) = inscribed_disc(grid) if cap <= h else (0.0, (0.0, 0.0))
+    # on the top face on two corners when L_p is over the axis (vertex contacts, Theorem 3: on a
+    # face interior or a gentle run of the rim, no slope to slide down). The robot can then still
+    # be aimed at the basin's largest inscribed disc (less the two cells the grid blurs;
+    # cspace.plan.approach_xy aims there): that disc is the capture. A round end face over the
+    # axis rests on the rim along its edge, the funnel itself: where friction holds it there the
+    # tilt is too small for that friction and Algorithm 1 raises it (an off-axis disc was tried
+    # for round pegs: at mu 0.2 and 0.4 it gave plans the simulator inserts 0 times of 6-10).
+    polygon_end = not any(pc.radius is not None for pc in scene.peg_model.pieces if pc.layer == layer)
+    r_in, (ax, ay) = inscribed_disc(grid) if cap <= h and polygon_end else (0.0, (0.0, 0.0))
     if r_in > cap:
         cap, capped = r_in, False
         about = f"L_p = ({ax + lo_off[0]:.3f}, {ay + lo_off[1]:.3f}) mm (the basin's widest part)"

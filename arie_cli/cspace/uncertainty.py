@@ -103,19 +103,25 @@ def over_errors(nominal: RegionTest, test_at: Callable[[tuple[float, float, floa
     axis_cell = (int(round((-lo[1] - g.ys[0]) / h)), int(round((-lo[0] - g.xs[0]) / h)))
     sp0 = np.asarray(nominal.stable_point_mm, dtype=float)
     mask = np.asarray(g.basin, dtype=bool).copy()
-    own, points, spread = [], [], 0.0
+    own, points, spread, bad = [], [], 0.0, []
     for e in errors:
         t = test_at(e)
+        if t.stable_point_mm is not None:
+            sp = tuple(float(v) for v in t.stable_point_mm)
+            points.append((tuple(e), sp))
+            if all(math.isfinite(v) for v in sp):
+                spread = max(spread, float(np.linalg.norm(np.asarray(sp) - sp0)))
         if not t.exists:
-            return Robustness(len(points) + 1, f"at the orientation error {fmt_error(e)} (dw, dp, dr) "
-                              f"the region is no ARIE: {t.reason}", None, None, tuple(e), None,
-                              tuple(points))
+            bad.append((e, t.reason))
+            continue
         b = _on_grid(g, t.grid)
         own.append((e, b))
         mask &= b
-        sp = tuple(float(v) for v in t.stable_point_mm)
-        points.append((tuple(e), sp))
-        spread = max(spread, float(np.linalg.norm(np.asarray(sp) - sp0)))
+    if bad:
+        e, why = bad[0]
+        return Robustness(len(errors), f"at {len(bad)} of the {len(errors)} orientation errors the "
+                          f"region is no ARIE (the first, {fmt_error(e)} (dw, dp, dr): {why})", None,
+                          None, tuple(e), spread, tuple(points))
     worst, about = _room(mask, h, axis_cell)
     # the limiting error: the one whose own basin (with the nominal one) leaves the least room
     rooms = [(_room(np.asarray(g.basin, dtype=bool) & b, h, axis_cell)[0], e) for e, b in own]
