@@ -217,7 +217,11 @@ class SlowDown:
 
 @dataclass(frozen=True)
 class SoftFloatOn:
-    """Switch soft float on: ``floating_axes`` of the hole frame are not position-controlled."""
+    """Switch soft float on: ``floating_axes`` of the hole frame are not position-controlled.
+    ``"rz"`` among them frees the rotation about the peg's own axis Z_p (the tool's Z) while the
+    axis itself stays held; a later SoftFloatOn without it (or SoftFloatOff) keeps the turn the
+    contact gave (follow-up): later commanded orientations are turned by it about the tool's Z.
+    The condition ``condition_number`` must be set up so on the controller."""
 
     kind: ClassVar[str] = "soft_float_on"
     floating_axes: tuple[str, ...]

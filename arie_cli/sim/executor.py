@@ -32,7 +32,7 @@ from arie_cli import tolerances as tol
 from arie_cli.errors import ProgramError
 from arie_cli.sim.scene import Scene, hole_pieces, peg_geometry
 from arie_cli.sim.settings import SimSettings
-from arie_cli.sim.wrist import Wrist, axis_of, rot_wpr, wpr_of
+from arie_cli.sim.wrist import Wrist, axis_of, rot_wpr, rot_z, wpr_of
 
 VERDICTS = ("inserted", "jammed", "slipped_off", "timeout", "invalid")
 FREE_GAP_MM = 0.3          # free-space motion is integrated from this distance to the part on
@@ -121,6 +121,7 @@ class Executor:
         self.p = self.scene.p
         self.r_err = rot_wpr(error.dw_deg, error.dp_deg, error.dr_deg)
         self.offset = np.array([error.dx_mm, error.dy_mm, error.dz_mm])
+        self.kept_twist_deg = 0.0    # the turn about the tool Z the robot kept from a twist float
         self.t = 0.0
         self.n_steps = 0
         self.t_contact_phase: float | None = None
@@ -137,7 +138,10 @@ class Executor:
 
     # -- geometry ---------------------------------------------------------------------------
     def actual_wpr(self, pose: ir.Pose) -> tuple[float, float, float]:
-        return wpr_of(rot_wpr(pose.w_deg, pose.p_deg, pose.r_deg) @ self.r_err)
+        rc = rot_wpr(pose.w_deg, pose.p_deg, pose.r_deg)
+        if self.kept_twist_deg:
+            rc = rc @ rot_z(math.radians(self.kept_twist_deg))
+        return wpr_of(rc @ self.r_err)
 
     def actual_pos(self, pose: ir.Pose) -> np.ndarray:
         return np.array(pose.position_mm) + self.offset
@@ -223,8 +227,10 @@ class Executor:
                 placed = True
             elif isinstance(step, ir.SoftFloatOn):
                 self.wrist.set_float("x" in step.floating_axes, "y" in step.floating_axes)
+                self._twist_float("rz" in step.floating_axes)
             elif isinstance(step, ir.SoftFloatOff):
                 self.wrist.set_float(False, False)
+                self._twist_float(False)
             elif isinstance(step, ir.Push):
                 if not placed:
                     self.teleport(step.start)
@@ -300,6 +306,14 @@ class Executor:
             prev = pose
         self._last_commanded = prev
         self.stall_ref = None
+
+    def _twist_float(self, free: bool) -> None:
+        """Soft float about the peg's own axis on or off. Off after on: the robot keeps the turn
+        the contact gave the peg (FOLLOW UP): every later commanded orientation is turned by it
+        about the tool's Z, R_cmd @ Rz(kept) @ R_err."""
+        if self.wrist.twist_free and not free:
+            self.kept_twist_deg += self.wrist.twist_lag_deg()
+        self.wrist.set_twist_free(free)
 
     def _turn_about_tcp(self, wpr) -> None:
         """Command a new orientation about O_p, the program's TCP: the robot carries the grip

@@ -45,6 +45,21 @@ def rot_wpr(w_deg: float, p_deg: float, r_deg: float) -> np.ndarray:
     return rz @ ry @ rx
 
 
+def rot_z(a_rad: float) -> np.ndarray:
+    c, s = math.cos(a_rad), math.sin(a_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def twist_about_z(rot: np.ndarray) -> float:
+    """The twist angle (rad) of the swing-twist split of ``rot`` about its frame's z axis:
+    ``rot = swing @ Rz(twist)`` with ``swing`` a rotation about an axis square to z
+    (quaternion (w, x, y, z): twist = 2 atan2(z, w))."""
+    w2 = 1.0 + rot[0, 0] + rot[1, 1] + rot[2, 2]      # 4 w^2
+    z4w = rot[1, 0] - rot[0, 1]                         # 4 w z
+    # 2 atan2(z, w) = 2 atan2(4wz, 4w^2), valid for w > 0 (rotations below 180 deg)
+    return 2.0 * math.atan2(z4w, w2)
+
+
 def axis_of(w_deg: float, p_deg: float, r_deg: float) -> tuple[float, float, float]:
     """The peg axis Z_p in the hole frame for a FANUC (W, P, R): the third column of
     :func:`rot_wpr`, in plain floats (called every time step: a numpy 3x3 product per call
@@ -89,6 +104,7 @@ class Wrist:
         s = scene.settings
         self.torque_cap = (RIGID_TORQUE_NMM if s.grip_torque_cap_nmm is None else s.grip_torque_cap_nmm)
         self.floating = (False, False)
+        self.twist_free = False       # soft float about the peg's own axis (rz of the tool frame)
         self.target_wpr = (0.0, 0.0, 0.0)
         self.target_grip = np.zeros(3)
         self.z_mode = "hold"          # hold | force | velocity
@@ -129,6 +145,31 @@ class Wrist:
             if not y:
                 self.target_grip[1] = q[1]
         self.floating = (bool(x), bool(y))
+
+    def set_twist_free(self, free: bool) -> None:
+        """Soft float about the peg's own axis on/off. Switching it off holds the orientation the
+        peg has about its axis then (the command follows the actual twist, as FOLLOW UP does);
+        returns nothing: the executor reads :meth:`twist_lag_deg` first if it keeps the turn."""
+        if self.twist_free and not free:
+            self.target_wpr = wpr_of(self.held_rotation())
+        self.twist_free = bool(free)
+
+    def current_rotation(self) -> np.ndarray:
+        js = self.p.getJointStates(self.body, (3, 4, 5), physicsClientId=self.cid)
+        return rot_wpr(math.degrees(js[2][0]), math.degrees(js[1][0]), math.degrees(js[0][0]))
+
+    def twist_lag_deg(self) -> float:
+        """How far the peg is turned about its own axis from the commanded orientation (deg,
+        positive counter-clockwise about Z_p): the twist part of R_cmd^T R_actual."""
+        return math.degrees(twist_about_z(rot_wpr(*self.target_wpr).T @ self.current_rotation()))
+
+    def held_rotation(self) -> np.ndarray:
+        """The orientation the servo holds: the command, but with the twist free its turn about the
+        peg axis replaced by the peg's own (swing-twist split: only the axis is held)."""
+        rt = rot_wpr(*self.target_wpr)
+        if not self.twist_free:
+            return rt
+        return rt @ rot_z(math.radians(self.twist_lag_deg()))
 
     def set_orientation(self, wpr_deg) -> None:
         """Hold this orientation (about the grip point)."""
@@ -226,7 +267,8 @@ class Wrist:
             kp = s.grip_stiffness_nmm_rad * TORQUE_SCALE_NMM
             kd = 2.0 * math.sqrt(kp * inertia)
         cap = self.torque_cap * TORQUE_SCALE_NMM
-        for j, q in zip((3, 4, 5), self.joint_angles(self.target_wpr)):
+        held = wpr_of(self.held_rotation()) if self.twist_free else self.target_wpr
+        for j, q in zip((3, 4, 5), self.joint_angles(held)):
             tau = kp * (q - js[j][0]) - kd * js[j][1]
             self._motor(j, ("free",))
             joints.append(j)
