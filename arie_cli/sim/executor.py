@@ -395,7 +395,8 @@ class Executor:
             if self.n_steps % 5:
                 continue
             st = self.wrist.state()
-            upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal))
+            upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal,
+                                                                              tol.SIM_PENETRATION_TOL_MM))
             if st.op_mm[2] <= z_goal + tol_mm:
                 if st.tilt_deg <= upright:
                     raise _Stop("inserted")
@@ -445,10 +446,67 @@ def _width(section) -> float:
     return 2.0 * float(section.inradius_mm or section.circumradius_mm or 0.0)
 
 
-def _tilt_room_deg(pair, z_op_mm: float) -> float:
+def _half_planes(section) -> list[tuple[float, float, float]] | None:
+    """(nx, ny, d): the convex polygon section as {x : n . x <= d}, unit outward normals."""
+    pts = [tuple(map(float, v)) for v in section.outline]
+    if section.kind != "convex_polygon" or len(pts) < 3:
+        return None
+    out = []
+    for (ax, ay), (bx, by) in zip(pts, pts[1:] + pts[:1]):
+        ex, ey = bx - ax, by - ay
+        n = math.hypot(ex, ey)
+        if n < 1e-12:
+            continue
+        nx, ny = ey / n, -ex / n                     # outward for a CCW ring
+        out.append((nx, ny, nx * ax + ny * ay))
+    return out
+
+
+def translation_room_mm(peg_section, bore_section) -> float:
+    """The diameter (mm) of the set of offsets t of the peg's section that keep it inside the
+    bore's section (the Minkowski difference bore - peg): the most the peg's axis can move
+    sideways between the bottom and the top of the engaged length, which is the room a tilted
+    prism has in its bore. Round in round: 2 (R - r), the diametral clearance. Convex polygons:
+    {t : n_i . t <= d_i - h_peg(n_i)} over the bore's sides -- a square of side c for a square
+    peg in a square bore (c the width difference: the room is its diagonal, sqrt(2) c), an
+    equilateral triangle of side 2 sqrt(3) (r_bore - r_peg) for triangles. A polygon peg in a
+    round bore (a set bounded by arcs): 2 (R - r_circumscribed), which is less than the true
+    diameter. Other kinds: the width difference, as before."""
+    hp = _half_planes(bore_section)
+    if bore_section.kind == "round":
+        if peg_section.kind == "round":
+            return float(bore_section.diameter_mm) - float(peg_section.diameter_mm)
+        return 2.0 * (float(bore_section.radius_mm) - float(peg_section.radius_mm))
+    if hp is None or not (peg_section.kind == "round" or _half_planes(peg_section) is not None):
+        return _width(bore_section) - _width(peg_section)
+    peg_pts = [tuple(map(float, v)) for v in peg_section.outline]
+    cons = []
+    for nx, ny, d in hp:
+        h = (float(peg_section.radius_mm) if peg_section.kind == "round"
+             else max(nx * px + ny * py for px, py in peg_pts))
+        cons.append((nx, ny, d - h))
+    verts = []
+    for i in range(len(cons)):
+        for j in range(i + 1, len(cons)):
+            a1, b1, c1 = cons[i]
+            a2, b2, c2 = cons[j]
+            det = a1 * b2 - a2 * b1
+            if abs(det) < 1e-12:
+                continue
+            x, y = (c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det
+            if all(a * x + b * y <= c + 1e-9 for a, b, c in cons):
+                verts.append((x, y))
+    if not verts:
+        return 0.0
+    return max(math.dist(p, q) for p in verts for q in verts)
+
+
+def _tilt_room_deg(pair, z_op_mm: float, slack_mm: float = 0.0) -> float:
     """The tilt the bore leaves an inserted peg whose end is at ``z_op_mm`` (deg): for every peg
-    layer inside the bore, (bore width - layer width) / engaged length; the smallest wins.
-    A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be inserted."""
+    layer inside the bore, atan((translation room + 2 slack) / engaged length) -- the room from
+    :func:`translation_room_mm`, ``slack_mm`` the depth a contact may sink on either side; the
+    smallest wins. A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be
+    inserted; a 10.00 square in a 10.10 bore over 15 mm leans 0.54 deg along its diagonal."""
     room = math.inf
     for layer in pair.peg.layers:
         lo, hi = z_op_mm + min(layer.z_start_mm, layer.z_end_mm), z_op_mm + max(layer.z_start_mm, layer.z_end_mm)
@@ -461,9 +519,9 @@ def _tilt_room_deg(pair, z_op_mm: float) -> float:
         for hl in pair.hole.layers:
             if min(hl.z_start_mm, hl.z_end_mm) <= zc <= max(hl.z_start_mm, hl.z_end_mm):
                 bore = hl.section
-        gap = _width(bore) - _width(layer.section)
+        gap = translation_room_mm(layer.section, bore)
         if gap > 0:
-            room = min(room, math.atan2(gap, engaged))
+            room = min(room, math.atan2(gap + 2.0 * slack_mm, engaged))
     return 0.0 if room is math.inf else math.degrees(room)
 
 
