@@ -26,7 +26,8 @@ _RANGES: dict[str, tuple[float | None, float | None]] = {
     "approach_height_mm": (1.0, 2000.0), "safe_distance_mm": (tol.SAFE_DISTANCE_MIN_MM, 500.0),
     "approach_speed_mm_s": (1.0, 2000.0), "safe_speed_mm_s": (1.0, 2000.0), "push_speed_mm_s": (0.1, 2000.0),
     "rotate_speed_deg_s": (0.1, 360.0), "retract_speed_mm_s": (1.0, 2000.0), "force_cap_n": (0.1, 10000.0),
-    "softfloat_condition": (1, 10), "contact_di": (0, 9999), "register_first": (1, tol.TP_MAX_REGISTER),
+    "softfloat_condition": (1, 10), "softfloat_yaw_condition": (1, 10), "tool_z_along_j6": (-1, 1),
+    "contact_di": (0, 9999), "register_first": (1, tol.TP_MAX_REGISTER),
     "register_last": (1, tol.TP_MAX_REGISTER), "pr_first": (1, tol.TP_MAX_POSITION_REGISTER),
     "pr_last": (1, tol.TP_MAX_POSITION_REGISTER), "label_first": (1, tol.TP_MAX_LABEL),
     "label_last": (1, tol.TP_MAX_LABEL), "depth_tolerance_mm": (0.001, 100.0), "error_retract_mm": (1.0, 1000.0),
@@ -85,6 +86,8 @@ def cell_from_dict(d: dict, path: str | Path | None = None) -> ir.Cell:
         raise InputError("cell: the register range must hold at least 3 registers", path)
     if cell.label_last - cell.label_first + 1 < 1 or cell.pr_last - cell.pr_first + 1 < 1:
         raise InputError("cell: the label and position-register ranges must hold at least 1 entry", path)
+    if cell.tool_z_along_j6 not in (-1, 1):
+        raise InputError(f"cell: tool_z_along_j6 must be -1 or +1, not {cell.tool_z_along_j6}", path)
     return cell
 
 

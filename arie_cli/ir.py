@@ -160,6 +160,12 @@ class Cell:
     retract_speed_mm_s: float = 20.0        # leaving the hole
     force_cap_n: float = 20.0               # push force cap
     softfloat_condition: int = 1            # SOFTFLOAT[n] condition number (set on the controller)
+    softfloat_yaw_condition: int = 2        # SOFTFLOAT[n] of the yaw probe: x, y, z and the turn
+                                            # about the tool's Z free (set on the controller)
+    tool_z_along_j6: int = -1               # the tool's Z (up the peg, toward the flange) against
+                                            # J6's axis (the flange's Z, out of the faceplate): -1
+                                            # opposite, +1 the same; the TP yaw probe reads its turn
+                                            # as the change of J6 times this
     contact_di: int = 0                     # DI that goes ON at contact (0: no such signal)
     register_first: int = 150               # R[] range the program may use (inclusive)
     register_last: int = 169
@@ -283,6 +289,40 @@ class YawAlign:
 
 
 @dataclass(frozen=True)
+class YawProbe:
+    """Polygon pegs: measure the peg's yaw in the grip on the mouth's corners, then keep it.
+
+    For each probe ``i`` (poses in the hole frame): move to ``above[i]`` at ``safe_speed_mm_s``,
+    switch on soft float ``condition_number`` (x, y, z and the rotation about the peg's own axis
+    Z_p free, the axis held), push along -Z_h toward ``targets[i]`` at ``speed_mm_s`` (force
+    cap ``force_cap_n``), hold ``dwell_s`` while the peg's corner pushed into the mouth's corner
+    turns the peg about its axis, make the command follow (FOLLOW UP) and read the turn the
+    robot made about the tool's Z, end the soft float and move back to ``above[i]``.
+    ``expected[i]`` is the stable point the analysis puts the push at; probe ``i``'s poses are
+    turned by ``bias_deg[i]`` about the peg axis from the program's yaw, so that the yaw error
+    starts on the side of the corner's V steep enough to turn the peg (a corner that meets the
+    mouth's corner askew, the triangle's, turns it one way only); the turn found is
+    ``bias_deg[i]`` plus the turn read. The probes are mirror
+    images through the tilt plane (tilt +theta and -theta): the turn each finds is the peg's
+    yaw error plus a term of the cross-tilt error with opposite signs, so their mean is the yaw
+    error alone. Every later commanded orientation is turned by that mean about the tool's Z
+    (a tool offset), so the peg keeps the mouth's yaw."""
+
+    kind: ClassVar[str] = "yaw_probe"
+    above: tuple[Pose, ...]
+    targets: tuple[Pose, ...]
+    expected: tuple[Pose, ...]
+    bias_deg: tuple[float, ...]
+    condition_number: int
+    speed_mm_s: float
+    safe_speed_mm_s: float
+    force_cap_n: float
+    dwell_s: float
+    stage: int = 1
+    remark: str = "yaw probe"
+
+
+@dataclass(frozen=True)
 class RotateBack:
     """Rotate back about the hole's ``axis`` in ``steps`` steps of ``delta_deg`` while the push
     is held (``hold_mm`` below the expected contact). ``poses[i]`` is the commanded pose after
@@ -324,9 +364,10 @@ class Retract:
     remark: str = "retract"
 
 
-Step = Approach | Tilt | SlowDown | SoftFloatOn | SoftFloatOff | Push | YawAlign | RotateBack | DepthCheck | Retract
+Step = (Approach | Tilt | SlowDown | SoftFloatOn | SoftFloatOff | Push | YawAlign | YawProbe | RotateBack
+        | DepthCheck | Retract)
 STEP_TYPES: dict[str, type] = {c.kind: c for c in (Approach, Tilt, SlowDown, SoftFloatOn, SoftFloatOff, Push,
-                                                    YawAlign, RotateBack, DepthCheck, Retract)}
+                                                    YawAlign, YawProbe, RotateBack, DepthCheck, Retract)}
 
 
 @dataclass(frozen=True)
@@ -602,5 +643,5 @@ def _decode(hint: Any, value: Any, where: str = "") -> Any:
 
 
 __all__ = ["FORMAT_NAME", "FORMAT_VERSION", "Pose", "Cell", "Approach", "Tilt", "SlowDown",
-           "SoftFloatOn", "SoftFloatOff", "Push", "YawAlign", "RotateBack", "DepthCheck", "Retract",
+           "SoftFloatOn", "SoftFloatOff", "Push", "YawAlign", "YawProbe", "RotateBack", "DepthCheck", "Retract",
            "Step", "STEP_TYPES", "ErrorBranch", "Stage", "AnalysisSummary", "Requirement", "Strategy"]

@@ -85,6 +85,17 @@ def _tp(strategy: ir.Strategy) -> list[ir.Requirement]:
                                   f"{used}: the floating axes and a softness that keeps the push at or "
                                   f"below {cap:g} N, with the payload set",
                                   SRC_SOFT_FLOAT_KB))
+    yaw = sorted({op.condition for op in prog.ops if isinstance(op, lw.YawFloat)})
+    if yaw:
+        used = ", ".join(f"SOFTFLOAT[{c}]" for c in yaw)
+        out.append(ir.Requirement("tp", f, "FANUC", "setup",
+                                  f"soft float condition{'s' if len(yaw) > 1 else ''} "
+                                  f"{', '.join(str(c) for c in yaw)} set up on the controller for the yaw probe",
+                                  f"{used}: Cartesian soft float in the tool frame, x, y, z and the rotation "
+                                  "about the tool's Z soft, the rotations about the tool's X and Y stiff, "
+                                  f"the push at or below {min(_force(strategy), 100.0):g} N; the probe reads the "
+                                  "turn from LPOS and keeps it with Tool_Offset",
+                                  SRC_SOFT_FLOAT_KB))
     return out
 
 

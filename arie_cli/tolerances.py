@@ -157,6 +157,11 @@ DEFAULT_PROGRAM_DATE = ""        # "" -> SOURCE_DATE_EPOCH, else 1970-01-01 00:0
 SAFE_DISTANCE_MIN_MM = 1.0       # epsilon may not be smaller than this
 ROTATE_BACK_STEP_DEG = 0.5       # default rotate-back step when the analysis gives none
 YAW_SWEEP_STEP_DEG = 0.5         # yaw alignment sweep step
+# The yaw probe's hold with the turn about the peg axis free: the corner's V turns the peg with a
+# torque little above the contacts' friction (push 20 N x about 2 mm/rad of depth against yaw),
+# so the turn is slow: in simulation a 1.43 deg yaw error of the library square at 45 deg tilt
+# was 1.1 deg after the 1.2 s sweep and 0.07 deg after a 4 s hold.
+YAW_PROBE_DWELL_S = 4.0
 PUSH_OVERTRAVEL_MM = 1.0         # push target below the expected stable point (force via soft float)
 STOP_TOLERANCE_MM = 0.3          # expected stop height tolerance along Z_h
 

@@ -81,13 +81,15 @@ def test_contact_phase_speeds_and_soft_float_order(pair_fn):
             assert v <= tol.MAX_CONTACT_SPEED_MM_S, body
     texts = [b for _, b in p["mn"]]
     # soft float on, then follow-up before each SOFTFLOAT END, on the main path and the error path
+    # (a yaw probe ends its own soft float once per probe, before the stage's)
+    probes = sum(len(st.above) for st in s.steps_of(ir.YawProbe))
     ends = [i for i, b in enumerate(texts) if b == "SOFTFLOAT END"]
-    assert len(ends) == 2
+    assert len(ends) == 2 + probes
     for i in ends:
         follow = max(j for j in range(i) if texts[j] == "FOLLOW UP")
         assert not any(m for m, _ in p["mn"][follow:i]), "no motion between FOLLOW UP and SOFTFLOAT END"
     err = next(i for i, b in enumerate(texts) if b.startswith("LBL["))
-    assert ends[0] < texts.index("END") < err < ends[1]
+    assert ends[-2] < texts.index("END") < err < ends[-1]
     assert texts[-1] == "ABORT" and any(b.startswith("MESSAGE[") for b in texts[err:])
     # every jump goes to a defined label
     labels = {int(m) for b in texts for m in re.findall(r"^LBL\[(\d+)", b)}
@@ -263,3 +265,42 @@ def test_emitted_programs_pass_lint(pair_fn, cell_kw):
     s = production_strategy(pair_fn, ir.Cell(**cell_kw), name="x")
     diags = lint_tp(emit_tp(s), path="X.ls")
     assert not has_errors(diags), [str(d) for d in diags]
+
+
+def test_yaw_probe_in_tp_reads_the_turn_from_j6_and_every_later_motion_keeps_it():
+    """The probe: per corner, PR[ref]=JPOS at the commanded orientation, SOFTFLOAT[yaw
+    condition], the push, WAIT, FOLLOW UP, PR=JPOS, the J6 change (times tool_z_along_j6 = -1:
+    ref minus now) plus the probe's bias, SOFTFLOAT END; then the mean into PR[n,6] and
+    Tool_Offset,PR[n] on every motion after it, none before. KAREL (passive compliance) says it
+    cannot read the turn and waits as long."""
+    from arie_cli.backends.karel import emit_karel
+    from test_ir_fixtures import small_square_pair
+
+    s = production_strategy(small_square_pair, ir.Cell(), name="sq")
+    probe = s.steps_of(ir.YawProbe)[0]
+    texts = [b for _, b in parse_tp(emit_tp(s))["mn"]]
+    motions = [(i, b) for i, (m, b) in enumerate(parse_tp(emit_tp(s))["mn"]) if m == "L"]
+    assert texts.count("SOFTFLOAT[2]") == 2 and texts.count("SOFTFLOAT[1]") == 1
+    assert texts.index("SOFTFLOAT[2]") < texts.index("SOFTFLOAT[1]")
+    assert texts.count("WAIT 4.00(sec)") == 2 and tol.YAW_PROBE_DWELL_S == 4.0
+    keep = next(i for i, b in enumerate(texts) if re.fullmatch(r"PR\[\d+,6\]=R\[\d+\]", b))
+    pr = int(re.match(r"PR\[(\d+),6\]", texts[keep]).group(1))
+    before = [b for i, b in motions if i < keep]
+    after = [b for i, b in motions if i > keep]
+    err = next(i for i, b in enumerate(texts) if b.startswith("LBL["))
+    assert before and not any("Tool_Offset" in b for b in before)
+    assert all(b.endswith(f"Tool_Offset,PR[{pr}]") for i, b in motions if keep < i < err)
+    assert after
+    reads = [i for i, b in enumerate(texts) if re.fullmatch(r"R\[\d+\]=PR\[\d+,6\]-PR\[\d+,6\]", b)]
+    assert len(reads) == 2
+    for i, b in zip(reads, probe.bias_deg):
+        ref, now = re.findall(r"PR\[(\d+),6\]", texts[i])
+        assert f"PR[{ref}]=JPOS" in texts[:i] and texts[i - 1] == f"PR[{now}]=JPOS"   # ref - now: J6 opposite
+        assert texts[i - 2] == "FOLLOW UP"
+    kl = emit_karel(s)
+    assert kl.count("DELAY 4000") == 2 and "no turn to read" in kl
+    with pytest.raises(ProgramError, match="softfloat_yaw_condition"):
+        emit_tp(production_strategy(small_square_pair, ir.Cell(softfloat_condition=2), name="sq"))
+    lint_tp, has_errors = _linter()
+    for cell in (ir.Cell(), ir.Cell(hole_pose=ir.Pose(300.0, 20.0, 100.0, 20.0, -15.0, 70.0), tool_z_along_j6=1)):
+        assert not has_errors(lint_tp(emit_tp(production_strategy(small_square_pair, cell, name="x")), path="X.ls"))

@@ -20,7 +20,7 @@ from arie_cli.backends.urscript import emit_urscript, rotvec
 from arie_cli.errors import ProgramError
 from arie_cli.lint.urscript import lint_urscript
 from test_backend_tp import parse_tp
-from test_ir_fixtures import PLANNED_PAIRS, crankshaft_pair, hand_strategy, production_strategy
+from test_ir_fixtures import PLANNED_PAIRS, crankshaft_pair, hand_strategy, production_strategy, small_square_pair
 
 NUM = r"-?\d+(?:\.\d+)?"
 POSE = re.compile(rf"global (arie_\w+) = p\[({NUM}), ({NUM}), ({NUM}), ({NUM}), ({NUM}), ({NUM})\]")
@@ -108,7 +108,8 @@ def test_force_mode_follows_the_cell_and_is_capped():
 
 @pytest.mark.parametrize("pair_fn", PLANNED_PAIRS)
 def test_every_path_ends_force_mode_and_lint_is_clean(pair_fn):
-    text = emit_urscript(production_strategy(pair_fn, ir.Cell(contact_di=3), name="crank"))
+    strat = production_strategy(pair_fn, ir.Cell(contact_di=3), name="crank")
+    text = emit_urscript(strat)
     assert lint_urscript(text) == []
     err = text[text.index("  def arie_fail():"):text.index("\n  end\n", text.index("  def arie_fail():"))]
     assert err.splitlines()[1].strip() == "end_force_mode()", "the error routine ends force mode first"
@@ -116,8 +117,35 @@ def test_every_path_ends_force_mode_and_lint_is_clean(pair_fn):
     assert "DI[3]" in text and "note: the FANUC contact input DI[3] is not used" in text
     main = text[text.index("\n  end\n", text.index("def arie_fail")):]
     starts = [m.start() for m in re.finditer(r"(?<!end_)force_mode\(", main)]
-    assert len(starts) == main.count("end_force_mode()") == 1
-    assert starts[0] < main.index("arie_fail()") < main.index("end_force_mode()")
+    ends = [m.start() for m in re.finditer(r"end_force_mode\(\)", main)]
+    # a yaw probe has a force mode of its own per probe, each ended before the next starts
+    probes = sum(len(st.above) for st in strat.steps_of(ir.YawProbe))
+    assert len(starts) == len(ends) == 1 + probes
+    assert all(a < b < c for a, b, c in zip(starts, ends, starts[1:] + [len(main)]))
+    assert starts[-1] < main.index("arie_fail()") < ends[-1]
+
+
+def test_yaw_probe_force_mode_frees_the_turn_about_the_tool_z_and_pushes_down():
+    """The probe's force mode is in the probe pose's frame: selection [1, 1, 1, 0, 0, 1], the
+    wrench the push along -Z_h written in that frame (R^T (0, 0, -F)); the turn read from the TCP
+    pose against the commanded one; every later move carries the mean turn."""
+    strat = production_strategy(small_square_pair, ir.Cell(), name="sq")
+    text = emit_urscript(strat)
+    assert lint_urscript(text) == []
+    s = parse_script(text)
+    fm = [ln for ln in s["lines"] if ln.startswith("force_mode(pose_trans(arie_hole, arie_p")]
+    probe = strat.steps_of(ir.YawProbe)[0]
+    assert len(fm) == len(probe.targets) == 2
+    for ln, tg in zip(fm, probe.targets):
+        sel, wrench = re.search(r"\), (\[[^\]]*\]), (\[[^\]]*\]), 2, ", ln).groups()
+        assert sel == "[1, 1, 1, 0, 0, 1]"
+        w = np.array(eval(wrench)[:3])
+        r = np.array(tg.rotation())
+        assert np.allclose(r @ w, [0.0, 0.0, -strat.cell.force_cap_n], atol=1e-5)
+    i = next(k for k, ln in enumerate(s["lines"]) if ln.startswith("arie_turn = "))
+    moves = [ln for ln in s["lines"][i:] if ln.startswith("movel(")]
+    assert moves and all("arie_turn)" in ln for ln in moves[:-1])
+    assert not any("arie_turn" in ln for ln in s["lines"][:i] if ln.startswith("movel("))
 
 
 def test_hand_strategy_with_every_step_type():

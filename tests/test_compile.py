@@ -137,6 +137,8 @@ def test_option_out_of_its_range_is_a_usage_error(tmp_path, crank, capsys, extra
     ("register_first = 10\nregister_last = 11\n", "at least 3 registers"),
     ("release_program = 'open gripper'\n", "not a TP program name"),
     ("user_frame = \n", "not valid TOML"),
+    ("tool_z_along_j6 = 0\n", "tool_z_along_j6 must be -1 or +1"),
+    ("softfloat_yaw_condition = 11\n", "softfloat_yaw_condition = 11 is outside"),
 ])
 def test_bad_cell_files(tmp_path, crank, capsys, content, message):
     cell = tmp_path / "cell.toml"

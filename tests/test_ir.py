@@ -69,7 +69,7 @@ def test_steps_of_and_types():
     assert len(s.steps_of(ir.Push)) == 1
     assert isinstance(s.steps[0], ir.Approach)
     assert set(ir.STEP_TYPES) == {"approach", "tilt", "slow_down", "soft_float_on", "soft_float_off", "push",
-                                  "yaw_align", "rotate_back", "depth_check", "retract"}
+                                  "yaw_align", "yaw_probe", "rotate_back", "depth_check", "retract"}
 
 
 @pytest.mark.parametrize("mutate, message", [

@@ -11,7 +11,7 @@ import pytest
 
 from arie_cli import ir
 from arie_cli.cspace.testing import polygon_pair
-from arie_cli.sim.executor import InitialError, run_trial
+from arie_cli.sim.executor import Executor, InitialError
 from arie_cli.sim.settings import SimSettings
 from arie_cli.sim.wrist import rot_z, twist_about_z
 from arie_cli.synthesis import strategy_for
@@ -45,23 +45,50 @@ def test_twist_of_a_swing_times_a_twist_is_the_twist(twist_deg, swing_axis):
     assert twist_about_z(_rx(0.4) @ np.eye(3)) == 0.0 and twist_about_z(_ry(-0.7)) == 0.0
 
 
-def _with_twist_free(strategy: ir.Strategy) -> ir.Strategy:
-    return dataclasses.replace(strategy, steps=tuple(
-        dataclasses.replace(s, floating_axes=tuple(s.floating_axes) + ("rz",)) if isinstance(s, ir.SoftFloatOn) else s
-        for s in strategy.steps))
+def _without_probe(strategy: ir.Strategy) -> ir.Strategy:
+    """The same program with its yaw probe (and the move back above the push) left out."""
+    steps, skip = [], False
+    for s in strategy.steps:
+        if isinstance(s, ir.YawProbe):
+            skip = True
+            continue
+        if skip and isinstance(s, ir.SlowDown):
+            skip = False
+            continue
+        steps.append(s)
+    return dataclasses.replace(strategy, steps=tuple(steps))
 
 
-@pytest.mark.parametrize("dr_deg", [1.0, -1.5])
-def test_a_pure_yaw_error_is_removed_only_with_the_twist_free(dr_deg):
+def _trial(strategy, error):
+    ex = Executor(strategy, SimSettings(), error)
+    r = ex.run()
+    return r, ex.probe_turns_deg, ex.kept_twist_deg
+
+
+def test_the_yaw_probe_removes_a_pure_yaw_error():
     """A square peg (not the library's: circumradius 6.0 in 6.07, so it fits the bore up to
-    asin(6.07 / 6.0 sin 45 deg) - 45 deg = 0.67 deg of yaw) with only a yaw error in the grip.
-    Held stiffly (the grip spring, 1e4 N mm/rad) the trial slips off: the position sweep turns
-    the robot, not the peg, back to the nominal yaw, and the peg comes upright on the mouth. With
-    the twist free from the push on, the corner pushed into the mouth's corner turns the peg to
-    the mouth's yaw (the (theta_z, z) V of the analysis has its minimum at 0 here; the turn is
-    slow, the V's torque, 20 N x about 2 mm/rad, is little above the contacts' friction) and the
+    asin(6.07 / 6.0 sin 45 deg) - 45 deg = 0.67 deg of yaw) with only a 1.0 deg yaw error in
+    the grip: without the probe the grip spring (1e4 N mm/rad) keeps the error and the peg comes
+    upright on the mouth; the probe's mean turn is minus the error (within 0.25 deg) and the
     trial inserts."""
     strat = strategy_for(polygon_pair(4, 6.0, 6.07, depth=15.0))
-    assert run_trial(strat, SimSettings(), InitialError(dr_deg=dr_deg)).verdict == "slipped_off"
-    r = run_trial(_with_twist_free(strat), SimSettings(), InitialError(dr_deg=dr_deg))
+    assert strat.steps_of(ir.YawProbe)
+    r0, _, _ = _trial(_without_probe(strat), InitialError(dr_deg=1.0))
+    assert r0.verdict == "slipped_off", r0.message
+    r, turns, kept = _trial(strat, InitialError(dr_deg=1.0))
+    assert len(turns) == 2 and kept == pytest.approx(sum(turns) / 2, abs=1e-12)
+    assert kept + 1.0 == pytest.approx(0.0, abs=0.25), turns
+    assert r.verdict == "inserted", r.message
+
+
+def test_the_mirrored_probes_cancel_the_cross_tilt():
+    """With a cross-tilt error (dp 1.2 deg) as well, each probe's turn is off the yaw error by
+    the cross-tilt term (about dp / tan(theta) less the grip's give: over a degree), with
+    opposite signs; their mean is the yaw error within 0.35 deg and the trial inserts."""
+    strat = strategy_for(polygon_pair(4, 6.0, 6.07, depth=15.0))
+    err = InitialError(dp_deg=1.2, dr_deg=0.8)
+    r, turns, kept = _trial(strat, err)
+    a, b = (t + err.dr_deg for t in turns)
+    assert a * b < 0 and min(abs(a), abs(b)) > 1.0, turns
+    assert kept + err.dr_deg == pytest.approx(0.0, abs=0.35), turns
     assert r.verdict == "inserted", r.message

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from arie_cli import ir, tolerances as tol
+from arie_cli.tolerances import PUSH_OVERTRAVEL_MM
 from arie_cli.cspace.plan import approach_xy, plan_insertion, target_depth
 from arie_cli.cspace.testing import critical_tilt_deg, three_point_closed_form, whitney_wedge_depth_mm
 from arie_cli.errors import GeometryError, InfeasibleError
@@ -125,20 +126,34 @@ def test_round_strategy_shape_and_numbers():
     assert s.options == DesignOptions()
 
 
-def test_polygon_strategy_has_yaw_alignment_about_the_peg_axis():
+def test_polygon_strategy_probes_the_yaw_on_two_mirrored_corners():
+    """A square in a square bore (its own mirror image through the tilt plane): no position
+    sweep (it turns the robot, not the peg); a yaw probe at +-theta before the stage's push,
+    mirrored through the tilt plane, each pose turned by its bias about the peg's own axis, and
+    the stage's push starts again from the slow-down pose above it."""
     s = production_strategy(small_square_pair, ir.Cell(), name="sq")
     plan = production_plan(small_square_pair)
     kinds = _kinds(s)
-    assert kinds.index("push") < kinds.index("yaw_align") < kinds.index("rotate_back")
-    yaw = s.steps_of(ir.YawAlign)[0]
-    assert yaw.sweep_deg == plan.yaw_sweep_deg == DesignOptions().uncertainty_deg
-    assert yaw.step_deg == plan.yaw_step_deg
+    assert "yaw_align" not in kinds and plan.yaw_sweep_deg == 0.0
+    assert kinds.index("slow_down") < kinds.index("yaw_probe") < kinds.index("soft_float_on") < kinds.index("push")
+    probe = s.steps_of(ir.YawProbe)[0]
+    assert s.steps[kinds.index("yaw_probe") + 1] == ir.SlowDown(s.steps_of(ir.SlowDown)[0].target, *(
+        getattr(s.steps[kinds.index("yaw_probe") + 1], f) for f in ("speed_mm_s", "safe_speed_mm_s",
+                                                                     "safe_distance_mm", "stage", "remark")))
+    assert len(probe.above) == len(probe.targets) == len(probe.expected) == len(probe.bias_deg) == 2
+    assert probe.bias_deg[0] == -probe.bias_deg[1]
+    assert probe.condition_number == ir.Cell().softfloat_yaw_condition != ir.Cell().softfloat_condition
     t = math.radians(s.stages[0].tilt_deg)
-    rx = np.array([[1, 0, 0], [0, math.cos(t), -math.sin(t)], [0, math.sin(t), math.cos(t)]])
-    for p, a in zip(yaw.poses, (plan.yaw_sweep_deg, -plan.yaw_sweep_deg, 0.0)):   # about the peg's own axis
-        a = math.radians(plan.yaw_deg + a)
+    for p, e, sign, b in zip(probe.targets, probe.expected, (-1.0, 1.0), probe.bias_deg):
+        rx = np.array([[1, 0, 0], [0, math.cos(sign * t), -math.sin(sign * t)], [0, math.sin(sign * t), math.cos(sign * t)]])
+        a = math.radians(plan.yaw_deg + b)
         rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-        assert np.allclose(np.array(p.rotation()), rx @ rz, atol=1e-12)
+        assert np.allclose(np.array(p.rotation()), rx @ rz, atol=1e-12)      # about the peg's own axis
+        assert p.z_mm == pytest.approx(e.z_mm - PUSH_OVERTRAVEL_MM, abs=1e-12)
+    stable = s.analysis.stable_points[0]
+    assert (probe.expected[1].x_mm, probe.expected[1].y_mm, probe.expected[1].z_mm) == pytest.approx(stable.position_mm)
+    # the mirror through the tilt plane (tilt about x: y -> -y)
+    assert (probe.expected[0].x_mm, -probe.expected[0].y_mm, probe.expected[0].z_mm) == pytest.approx(stable.position_mm)
     assert s.analysis.case == "convex_polygon"
 
 

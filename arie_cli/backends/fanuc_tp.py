@@ -4,8 +4,9 @@ Every instruction form used here is one that a real controller accepted (see
 ``shared/reference/fanuc.md``): ``L P[n] 2mm/sec FINE``, ``SKIP CONDITION DI[n]=ON`` with
 ``Skip,LBL[n]``, ``SOFTFLOAT[n]`` / ``FOLLOW UP`` / ``SOFTFLOAT END``, ``PR[n]=LPOS``,
 ``PR[n,i]=PR[n,i]+c`` (two operands), ``R[n]=(ABS[R[n]])``, ``IF R[n]>c,JMP LBL[m]``,
-``MESSAGE[..]``, ``ABORT``. Negative literals are never written (the sign goes into the
-operator).
+``MESSAGE[..]``, ``ABORT``; for the yaw probe ``WAIT t(sec)``, block ``IF (..) THEN`` and the
+motion option ``Tool_Offset,PR[n]`` (the kept turn about the tool's Z). Negative literals are never
+written (the sign goes into the operator), except ``(-180)`` inside a comparison's parentheses.
 """
 
 from __future__ import annotations
@@ -42,7 +43,37 @@ def _lines(prog: lw.LoweredProgram) -> list[TPLine]:
             add(f"R[{op.reg}]={op.value}")
         elif isinstance(op, lw.Move):
             skip = f" Skip,LBL[{op.skip_label}]" if op.skip_label is not None else ""
-            add(f"P[{op.point}] {op.speed_mm_s}mm/sec FINE{skip}", "L")
+            off = f" Tool_Offset,PR[{op.tool_offset}]" if op.tool_offset is not None else ""
+            add(f"P[{op.point}] {op.speed_mm_s}mm/sec FINE{skip}{off}", "L")
+        elif isinstance(op, lw.Wait):
+            add(f"WAIT {fixed(op.seconds, 2)}(sec)")
+        elif isinstance(op, lw.YawFloat):
+            add(f"SOFTFLOAT[{op.condition}]")
+        elif isinstance(op, lw.JointRef):
+            add(f"PR[{op.pr}]=JPOS")
+        elif isinstance(op, lw.ReadTurn):
+            r = f"R[{op.reg}]"
+            add(f"PR[{op.pr}]=JPOS")
+            first, second = (op.pr, op.ref) if op.j6_sign > 0 else (op.ref, op.pr)
+            add(f"{r}=PR[{first},6]-PR[{second},6]")
+            # a J6 change across +-180 deg
+            add(f"IF ({r}>180) THEN")
+            add(f"{r}={r}-360")
+            add("ENDIF")
+            add(f"IF ({r}<(-180)) THEN")
+            add(f"{r}={r}+360")
+            add("ENDIF")
+            if abs(op.bias_deg) > 1e-9:
+                add(f"{r}={_signed(r, op.bias_deg)}")
+        elif isinstance(op, lw.KeepTurn):
+            m = f"R[{op.reg_mean}]"
+            add(f"{m}=R[{op.regs[0]}]")
+            for reg in op.regs[1:]:
+                add(f"{m}={m}+R[{reg}]")
+            add(f"{m}={m}/{len(op.regs)}")
+            add(f"PR[{op.pr}]=LPOS")
+            add(f"PR[{op.pr}]=PR[{op.pr}]-PR[{op.pr}]")
+            add(f"PR[{op.pr},6]={m}")
         elif isinstance(op, lw.SkipCondition):
             add(f"SKIP CONDITION DI[{op.di}]=ON")
         elif isinstance(op, lw.SoftFloat):

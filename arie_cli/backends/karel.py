@@ -74,6 +74,17 @@ def _statements(prog: lw.LoweredProgram) -> tuple[list[KLine], bool]:
                 add("ENDIF")
         elif isinstance(op, lw.SoftFloat):
             add(f"-- TP: SOFTFLOAT[{op.condition}] (KAREL: compliance must be passive)")
+        elif isinstance(op, lw.YawFloat):
+            add(f"-- TP: SOFTFLOAT[{op.condition}], the turn about the tool Z free (KAREL: passive)")
+        elif isinstance(op, lw.Wait):
+            add(f"DELAY {int(round(op.seconds * 1000))}")
+        elif isinstance(op, lw.JointRef):
+            pass
+        elif isinstance(op, lw.ReadTurn):
+            add("-- TP reads the turn the soft float let the robot make; a passive compliance turns")
+            add("-- the peg, not the robot, so this program has no turn to read")
+        elif isinstance(op, lw.KeepTurn):
+            add("-- TP keeps the mean turn as a tool offset; here the nominal yaw is kept")
         elif isinstance(op, lw.FollowUp):
             add("-- TP: FOLLOW UP")
         elif isinstance(op, lw.SoftFloatEnd):

@@ -52,6 +52,7 @@ class Move:
     speed_mm_s: int
     contact: bool
     skip_label: int | None = None
+    tool_offset: int | None = None     # PR[n] holding the kept turn about the tool's Z (yaw probe)
 
 
 @dataclass(frozen=True)
@@ -122,8 +123,58 @@ class Abort:
     pass
 
 
+@dataclass(frozen=True)
+class Wait:
+    """Hold still (the push held by the soft float) for ``seconds``."""
+
+    seconds: float
+
+
+@dataclass(frozen=True)
+class YawFloat:
+    """Soft float ``condition`` with x, y, z and the turn about the tool's Z free, for the yaw
+    probe at ``point`` (the probe's push target; URScript takes its frame as the task frame)."""
+
+    condition: int
+    point: int
+    pose: ir.Pose          # the same point in the hole frame
+
+
+@dataclass(frozen=True)
+class JointRef:
+    """Before the yaw probe's float, at the commanded probe orientation: the joints into PR[``pr``]."""
+
+    pr: int
+
+
+@dataclass(frozen=True)
+class ReadTurn:
+    """After FOLLOW UP: the turn about the tool's Z the robot made since :class:`JointRef`
+    (deg) into R[``reg``], plus ``bias_deg`` (the probe's commanded turn from the program's
+    yaw). TP: the change of J6 (PR[``pr``] = JPOS against PR[``ref``]) times ``j6_sign``: J6
+    turns about the flange's Z, which the tool's Z is parallel (+1) or opposite (-1) to. URScript
+    reads it from the TCP pose against the commanded ``point``."""
+
+    pr: int
+    ref: int
+    reg: int
+    point: int
+    j6_sign: int
+    bias_deg: float
+
+
+@dataclass(frozen=True)
+class KeepTurn:
+    """The mean of R[``regs``] into PR[``pr``] as a turn about the tool's Z (a tool offset that
+    every later motion carries)."""
+
+    pr: int
+    regs: tuple[int, ...]
+    reg_mean: int
+
+
 Op = (Remark | Frames | SetReg | Move | SkipCondition | SoftFloat | FollowUp | SoftFloatEnd | DepthCheck | BackOff
-      | Label | Message | Call | End | Abort)
+      | Label | Message | Call | End | Abort | Wait | YawFloat | JointRef | ReadTurn | KeepTurn)
 
 
 @dataclass(frozen=True)
@@ -234,6 +285,7 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
     lbls = _Alloc(cell.label_first, cell.label_last, "label", tol.TP_MAX_LABEL)
     status_reg, dev_reg, tmp_reg = regs.take(), regs.take(), regs.take()
     pos_reg = prs.take()
+    probe_pr = pos_reg                   # the yaw probe's LPOS reading (before the depth check uses it)
     fail_label = lbls.take()
 
     hole = cell.hole_pose
@@ -261,20 +313,52 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
     def rem(text: str):
         ops.append(Remark(short_text(text, tol.TP_REMARK_MAX_CHARS)))
 
+    offset_pr: int | None = None      # the kept turn of a yaw probe, from there on
+
+    def mv(n, speed, contact, skip_label=None) -> Move:   # every main-path motion
+        return Move(n, speed, contact, skip_label, offset_pr)
+
     for step in strategy.steps:
+        if isinstance(step, ir.YawProbe):
+            if offset_pr is not None:
+                raise ProgramError("a program may hold one yaw probe")
+            if step.condition_number == cell.softfloat_condition:
+                raise ProgramError(f"cell: softfloat_yaw_condition {step.condition_number} is softfloat_condition: "
+                                   "the yaw probe's condition also frees the turn about the tool's Z (set "
+                                   "softfloat_yaw_condition to another condition number)")
+            rem(step.remark or "yaw probe")
+            ref_pr = prs.take()
+            turn_regs = []
+            for k, (ab, tg, b) in enumerate(zip(step.above, step.targets, step.bias_deg), start=1):
+                rem(f"probe {k}: corner into corner")
+                ops.append(mv(point(ab), _speed(step.safe_speed_mm_s, cap), True))
+                ops.append(JointRef(ref_pr))
+                n_t = point(tg)
+                ops.append(YawFloat(step.condition_number, n_t, tg))
+                ops.append(mv(n_t, _speed(step.speed_mm_s, cap), True))
+                ops.append(Wait(step.dwell_s))
+                ops.append(FollowUp())
+                reg = regs.take()
+                turn_regs.append(reg)
+                ops.append(ReadTurn(probe_pr, ref_pr, reg, n_t, cell.tool_z_along_j6, b))
+                ops.append(SoftFloatEnd())
+                ops.append(mv(point(ab), _speed(step.safe_speed_mm_s, cap), True))
+            offset_pr = prs.take()
+            ops.append(KeepTurn(offset_pr, tuple(turn_regs), tmp_reg))
+            continue
         if isinstance(step, ir.Approach):
             rem(step.remark or "approach")
             n = point(step.target)
             approach_point = approach_point or n
-            ops.append(Move(n, _speed(step.speed_mm_s, cap if near else None), near))
+            ops.append(mv(n, _speed(step.speed_mm_s, cap if near else None), near))
         elif isinstance(step, ir.Tilt):
             rem(step.remark or f"tilt {step.angle_deg:.1f} deg about {step.axis}")
             n = point(step.target)
             approach_point = approach_point or n
-            ops.append(Move(n, _speed(cell.safe_speed_mm_s, cap), near))
+            ops.append(mv(n, _speed(cell.safe_speed_mm_s, cap), near))
         elif isinstance(step, ir.SlowDown):
             rem(step.remark or "slow down at epsilon")
-            ops.append(Move(point(step.target), _speed(step.speed_mm_s, cap if near else None), near))
+            ops.append(mv(point(step.target), _speed(step.speed_mm_s, cap if near else None), near))
             near = True
         elif isinstance(step, ir.SoftFloatOn):
             rem(step.remark or "soft float on")
@@ -286,14 +370,14 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
             n = point(step.target)
             if step.stop_condition == "contact" and cell.contact_di > 0:
                 ops.append(SkipCondition(cell.contact_di))
-                ops.append(Move(n, _speed(step.speed_mm_s, cap), True, skip_label=fail_label))
+                ops.append(mv(n, _speed(step.speed_mm_s, cap), True, skip_label=fail_label))
             else:
-                ops.append(Move(n, _speed(step.speed_mm_s, cap), True))
+                ops.append(mv(n, _speed(step.speed_mm_s, cap), True))
         elif isinstance(step, (ir.YawAlign, ir.RotateBack)):
             rem(step.remark or step.kind.replace("_", " "))
             v = _speed(cell.push_speed_mm_s, cap)
             for p in step.poses:
-                ops.append(Move(point(p), v, True))
+                ops.append(mv(point(p), v, True))
         elif isinstance(step, ir.DepthCheck):
             rem(step.remark or "depth check")
             if floating:
@@ -312,7 +396,7 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
                 rem("release the peg")
                 ops.append(Call(sanitize_name(cell.release_program, tol.TP_CALL_NAME_MAX_CHARS)))
             rem(step.remark or "retract")
-            ops.append(Move(point(step.target), _speed(step.speed_mm_s, cap), True))
+            ops.append(mv(point(step.target), _speed(step.speed_mm_s, cap), True))
             near = False
         else:  # pragma: no cover - every IR step type is handled above
             raise ProgramError(f"back-end cannot express step {type(step).__name__}")
@@ -350,5 +434,5 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
 
 def step_force(strategy: ir.Strategy) -> float:
     """The largest force cap any contact step asks for (N)."""
-    caps = [s.force_cap_n for s in strategy.steps if isinstance(s, (ir.Push, ir.YawAlign, ir.RotateBack))]
+    caps = [s.force_cap_n for s in strategy.steps if isinstance(s, (ir.Push, ir.YawAlign, ir.YawProbe, ir.RotateBack))]
     return max(caps) if caps else strategy.cell.force_cap_n

@@ -50,6 +50,7 @@ ACCEL_CONTACT_M_S2 = 0.1
 # commanded path before the robot protective-stops (m, rad).
 DEVIATION_M = 0.002
 DEVIATION_RAD = 0.05
+YAW_SPEED_RAD_S = 0.1           # the yaw probe: the largest turn rate about the peg axis (5.7 deg/s)
 SETTLE_S = 0.2                  # still before zero_ftsensor() (the tare must see no motion)
 BEFORE_FORCE_MODE_S = 0.02      # the manual's pause before force_mode()
 
@@ -135,8 +136,21 @@ class _Writer:
 
     def move(self, op: lw.Move) -> str:
         a = ACCEL_CONTACT_M_S2 if op.contact else ACCEL_FREE_M_S2
-        return (f"movel(pose_trans(arie_hole, {self.point(op.point)}), a={_num(a)}, "
-                f"v={_num(op.speed_mm_s / 1000.0)})")
+        target = f"pose_trans(arie_hole, {self.point(op.point)})"
+        if op.tool_offset is not None:           # the turn a yaw probe kept, about the tool's Z
+            target = f"pose_trans({target}, arie_turn)"
+        return f"movel({target}, a={_num(a)}, v={_num(op.speed_mm_s / 1000.0)})"
+
+    def yaw_force_mode(self, op: lw.YawFloat) -> str:
+        """force_mode in the probe pose's frame (type 2: as given): its z is the peg axis, so the
+        selection [1, 1, 1, 0, 0, 1] frees x, y, z and the turn about the peg axis and holds the
+        axis; the push along -Z_h is written in that frame."""
+        rot = op.pose.rotation()
+        f = self.force_n
+        wrench = [-f * rot[2][i] for i in range(3)] + [0.0, 0.0, 0.0]   # R^T (0, 0, -F)
+        limits = [self.push_m_s] * 3 + [DEVIATION_RAD, DEVIATION_RAD, YAW_SPEED_RAD_S]
+        return (f"force_mode(pose_trans(arie_hole, {self.point(op.point)}), [1, 1, 1, 0, 0, 1], "
+                f"{_vec(wrench)}, 2, {_vec(limits)})")
 
     def force_mode(self, axes: tuple[str, ...]) -> str:
         sel = [1 if a in axes else 0 for a in _AXES] + [0, 0, 0]
@@ -191,8 +205,26 @@ class _Writer:
                     add(f"sleep({_num(BEFORE_FORCE_MODE_S)})")
                 add(self.force_mode(tuple(a for a in axes if a in _AXES)))
                 floating = True
-            elif isinstance(op, getattr(lw, "Wait", ())):   # a dwell, where the lowering has one
+            elif isinstance(op, lw.Wait):
                 add(f"sleep({_num(op.seconds, 3)})")
+            elif isinstance(op, lw.YawFloat):
+                if not floating:
+                    add(f"sleep({_num(SETTLE_S)})")
+                    add("zero_ftsensor()")
+                    add(f"sleep({_num(BEFORE_FORCE_MODE_S)})")
+                add(self.yaw_force_mode(op))
+                floating = True
+            elif isinstance(op, lw.JointRef):
+                pass                     # the turn is read from the TCP pose against the command
+            elif isinstance(op, lw.ReadTurn):
+                # the turn about the tool's Z from the commanded probe pose (rad), plus the bias
+                add(f"arie_t{op.reg} = pose_trans(pose_inv(pose_trans(arie_hole, {self.point(op.point)})), "
+                    f"get_actual_tcp_pose())[5]"
+                    + (f" + {_num(math.radians(op.bias_deg))}" if op.bias_deg > 0 else
+                       f" - {_num(-math.radians(op.bias_deg))}" if op.bias_deg < 0 else ""))
+            elif isinstance(op, lw.KeepTurn):
+                mean = " + ".join(f"arie_t{r}" for r in op.regs)
+                add(f"arie_turn = p[0.0, 0.0, 0.0, 0.0, 0.0, ({mean}) / {len(op.regs)}]")
             elif isinstance(op, lw.FollowUp):
                 pass                     # force mode needs no follow-up: the command is the actual
             elif isinstance(op, lw.SoftFloatEnd):

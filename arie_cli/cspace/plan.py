@@ -20,6 +20,7 @@ from typing import Callable
 from arie_cli import ir
 from arie_cli.cspace.analysis import CSpaceResult, RegionEntry, analyze_region
 from arie_cli.cspace.tilt import fits
+from arie_cli.cspace.yaw import probe_bias_deg, probe_plan
 from arie_cli.errors import GeometryError, InfeasibleError
 from arie_cli.features.model import PairFeatures, Section
 from arie_cli.options import DesignOptions
@@ -69,6 +70,7 @@ class InsertionPlan:
     yaw_deg: float                      # peg yaw about its axis held through the strategy
     yaw_sweep_deg: float                # +- yaw alignment turn after the first push; 0: none
     yaw_step_deg: float                 # the yaw alignment's step
+    yaw_probes: tuple                   # cspace.yaw.Probe, the mirrored pair; (): no probe
     first_contact_z_mm: float           # O_p height at which the tilted peg can first touch
     approach_xy_mm: tuple[float, float]  # O_p (x, y) to aim at before the first push
     target_depth_mm: float              # O_p depth below the mouth when fully inserted (> 0)
@@ -120,6 +122,22 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
     notes = [f"tilt: {result.tilt_reason}"]
     if polygon and yaw_entry is not None:
         notes.append(f"yaw: {yaw_entry.reason}")
+    aim = approach_xy(first, result.uncertainty_mm)
+    probes, probe_why = (), ""
+    if polygon and result.yaw_curve is not None:
+        # the pair must be its own mirror image through the tilt plane first, then the V must turn
+        probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim)
+        if probes:
+            sec = pair.peg.layers[first.stage].section
+            bias, bias_why = probe_bias_deg(result.yaw_curve.yaw_deg, result.yaw_curve.z_mm, result.uncertainty_deg,
+                                            float(first.tilt_deg), result.friction, float(sec.radius_mm))
+            if bias is None:
+                probes, probe_why = (), "no yaw probe: " + bias_why + "; the yaw error is not removed"
+            else:
+                probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim, bias)
+                probe_why += "; " + bias_why
+    if probe_why:
+        notes.append(probe_why)
     notes.append(f"rotate back: {rb.reason}")
     notes.append(f"target depth {depth:.3f} mm" + (" (seated)" if seated else ""))
 
@@ -147,8 +165,11 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         case=case, convex=pair.convex, tilt_axis=axis, tilt_deg=float(first.tilt_deg),
         min_tilt_deg=float(result.min_tilt_deg), tilt_reason=result.tilt_reason, friction=float(result.friction),
         capture_radius_mm=float(first.capture_radius_mm), yaw_deg=yaw,
-        yaw_sweep_deg=float(result.uncertainty_deg) if polygon else 0.0, yaw_step_deg=YAW_SWEEP_STEP_DEG,
-        first_contact_z_mm=-float(lo[2]) + 1e-3, approach_xy_mm=approach_xy(first, result.uncertainty_mm),
+        # the sweep turns the robot, not the peg (the grip holds the peg's yaw error): a pair with
+        # a yaw probe gets none; one without keeps it as before (its note says the error stays)
+        yaw_sweep_deg=float(result.uncertainty_deg) if polygon and not probes else 0.0,
+        yaw_step_deg=YAW_SWEEP_STEP_DEG, yaw_probes=probes,
+        first_contact_z_mm=-float(lo[2]) + 1e-3, approach_xy_mm=aim,
         target_depth_mm=depth, seated=seated, stages=tuple(stages),
         subspace="R3 (x, y, z), orientation fixed" + ("; yaw in (theta_z, z)" if polygon else ""),
         notes=tuple(notes), options=options)

@@ -147,6 +147,9 @@ def path_frames(strategy: ir.Strategy) -> list[tuple[str, str, ir.Pose]]:
             out.append((tag, "expected stable point", s.expected_stop))
         elif isinstance(s, ir.YawAlign):
             out.extend((f"{tag} {k}/{len(s.poses)}", "yaw", p) for k, p in enumerate(s.poses, 1))
+        elif isinstance(s, ir.YawProbe):
+            out.extend((f"{tag} {k}/{len(s.expected)}", "yaw probe: expected corner contact", p)
+                       for k, p in enumerate(s.expected, 1))
         elif isinstance(s, ir.RotateBack):
             out.extend((f"{tag} {k}/{len(s.expected)}", "expected after the step", p)
                        for k, p in enumerate(s.expected, 1))

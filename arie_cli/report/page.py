@@ -77,6 +77,12 @@ def _step_rows(strategy: ir.Strategy) -> list[dict]:
             cmd = f"+-{s.sweep_deg:g} deg about the peg axis in {len(s.poses)} poses"
             exp = f"{_pose(s.poses[-1])}, drop about {s.expected_drop_mm:.3f} mm"
             speed, force = f"{s.speed_deg_s:g} deg/s", f"{s.force_cap_n:g} N"
+        elif isinstance(s, ir.YawProbe):
+            cmd = (f"{len(s.targets)} mirrored corner pushes with the turn about the peg axis free "
+                   f"(condition {s.condition_number}), {s.dwell_s:g} s each, start turns "
+                   + ", ".join(f"{b:+.2f}" for b in s.bias_deg) + " deg; the mean turn is kept")
+            exp = "; ".join(_pose(p) for p in s.expected)
+            speed, force = f"{s.speed_mm_s:g} mm/s", f"{s.force_cap_n:g} N"
         elif isinstance(s, ir.RotateBack):
             cmd = f"{s.steps} steps of {s.delta_deg:g} deg about {s.axis}, held {s.hold_mm:g} mm below"
             exp = "; ".join(_pose(p) for p in s.expected)

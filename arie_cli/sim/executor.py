@@ -122,6 +122,7 @@ class Executor:
         self.r_err = rot_wpr(error.dw_deg, error.dp_deg, error.dr_deg)
         self.offset = np.array([error.dx_mm, error.dy_mm, error.dz_mm])
         self.kept_twist_deg = 0.0    # the turn about the tool Z the robot kept from a twist float
+        self.probe_turns_deg: tuple[float, ...] = ()   # what a yaw probe read, per probe
         self.t = 0.0
         self.n_steps = 0
         self.t_contact_phase: float | None = None
@@ -240,6 +241,9 @@ class Executor:
                 self._rotate(step.poses, step.speed_deg_s, step.force_cap_n)
             elif isinstance(step, ir.YawAlign):
                 self._rotate(step.poses, step.speed_deg_s, step.force_cap_n)
+            elif isinstance(step, ir.YawProbe):
+                self._yaw_probe(step)
+                placed = True
             elif isinstance(step, ir.DepthCheck):
                 self._depth_check(step, steps[:i])
                 return
@@ -305,6 +309,36 @@ class Executor:
                 self.step()
             prev = pose
         self._last_commanded = prev
+        self.stall_ref = None
+
+    def _yaw_probe(self, step: ir.YawProbe) -> None:
+        """Each probe: to ``above`` (free space), soft float with the twist free, push, hold
+        ``dwell_s``, read the turn the robot made about the tool's Z (the twist the contact gave,
+        relative to the command), float off, back to ``above``; then keep the probes' mean turn
+        (a tool offset about Z, R_cmd @ Rz(kept) @ R_err for every later command)."""
+        if self.wrist.floating != (False, False) or self.wrist.twist_free:
+            raise ProgramError("the simulator runs a yaw probe only with soft float off before it")
+        turns = []
+        for above, target, expected, bias in zip(step.above, step.targets, step.expected, step.bias_deg):
+            self.teleport(above)
+            self.wrist.set_float(True, True)
+            self.wrist.set_twist_free(True)
+            travel = above.z_mm - target.z_mm
+            self._push(ir.Push(above, target, (0.0, 0.0, -1.0), step.force_cap_n, step.speed_mm_s, travel,
+                               "travel", expected, 0.0, stage=step.stage))
+            self._dwell(step.dwell_s)
+            turns.append(bias + self.wrist.twist_lag_deg())   # the robot's own reading after FOLLOW UP
+            self.wrist.set_twist_free(False)
+            self.wrist.set_float(False, False)
+            self.wrist.hold_z()
+            self.teleport(above)
+        self.kept_twist_deg += sum(turns) / len(turns)
+        self.probe_turns_deg = tuple(turns)
+
+    def _dwell(self, seconds: float) -> None:
+        """Hold the last commanded pose, push held, for ``seconds`` of simulated time."""
+        for _ in range(int(round(max(0.0, seconds) / self.settings.time_step_s))):
+            self.step()
         self.stall_ref = None
 
     def _twist_float(self, free: bool) -> None:
@@ -435,6 +469,10 @@ def nominal_duration_s(strategy: ir.Strategy) -> float:
                 prev = p
             if isinstance(st, ir.RotateBack) and st.poses:
                 z = st.poses[-1].z_mm
+        elif isinstance(st, ir.YawProbe):
+            for a, tg in zip(st.above, st.targets):
+                t += (a.z_mm - tg.z_mm) / max(st.speed_mm_s, 1e-9) + st.dwell_s   # the lift is free space
+            prev = st.above[-1] if st.above else prev
         elif isinstance(st, ir.DepthCheck) and z is not None:
             t += max(0.0, z - st.expected.z_mm) / max(speed, 1e-9)
     return t

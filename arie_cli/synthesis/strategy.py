@@ -57,9 +57,21 @@ def synthesize(pair: PairFeatures, plan: InsertionPlan, cell: ir.Cell | None = N
         ir.Tilt(axis, tilt, tilted, cell.rotate_speed_deg_s, remark=f"tilt {tilt:.1f} deg about {axis}"),
         ir.SlowDown(eps, cell.approach_speed_mm_s, min(cell.safe_speed_mm_s, tol.MAX_CONTACT_SPEED_MM_S),
                     cell.safe_distance_mm, remark=f"slow down {cell.safe_distance_mm:g} mm above"),
-        ir.SoftFloatOn(("x", "y", "z"), cell.softfloat_condition, stage=1,
-                       remark="soft float on"),
     ]
+    if plan.yaw_probes:
+        # the yaw error in the grip, measured on the mouth's corners (cspace.yaw); the last probe
+        # ends at eps above this stage's own push
+        safe_v = min(cell.safe_speed_mm_s, tol.MAX_CONTACT_SPEED_MM_S)
+        over = tuple(ir.Pose.from_tilt(pr.approach_xy_mm[0], pr.approach_xy_mm[1], eps_z, axis, pr.tilt_deg,
+                                       yaw + pr.bias_deg) for pr in plan.yaw_probes)
+        exp = tuple(ir.Pose.from_tilt(*pr.stable_mm, axis, pr.tilt_deg, yaw + pr.bias_deg) for pr in plan.yaw_probes)
+        steps.append(ir.YawProbe(over, tuple(_down(e, hold) for e in exp), exp,
+                                 tuple(pr.bias_deg for pr in plan.yaw_probes), cell.softfloat_yaw_condition,
+                                 push_v, safe_v, force, tol.YAW_PROBE_DWELL_S, stage=1,
+                                 remark=f"yaw probe at +-{tilt:.1f} deg"))
+        steps.append(ir.SlowDown(eps, safe_v, safe_v, cell.safe_distance_mm, stage=1,
+                                 remark="back above the push, yaw kept"))
+    steps.append(ir.SoftFloatOn(("x", "y", "z"), cell.softfloat_condition, stage=1, remark="soft float on"))
     stages: list[ir.Stage] = []
     start = eps
     stop_mode = "contact" if cell.contact_di > 0 else "travel"

@@ -1,0 +1,126 @@
+"""The yaw probe's geometry (arie_cli.cspace.yaw): which pairs are their own mirror image through
+the tilt plane, where the probe starts, and the coupling of the cross-tilt error into the turn
+the corner's V finds, against the kernel's own z*. Dimensions not used by the part library."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from arie_cli.cspace import analyze_region
+from arie_cli.cspace.analysis import _stable_z
+from arie_cli.cspace.exact import HoleModel, PegModel
+from arie_cli.cspace.heightmap import Orientation, Scene
+from arie_cli.cspace.plan import plan_insertion
+from arie_cli.cspace.testing import polygon_pair, polygon_section
+from arie_cli.cspace.yaw import mirror_symmetric, probe_bias_deg
+
+
+def test_mirror_symmetry_of_regular_polygons():
+    sq, tri = polygon_section(4, 5.0), polygon_section(3, 5.0)            # a corner on +X
+    assert mirror_symmetric(sq, "x") and mirror_symmetric(sq, "y")
+    assert mirror_symmetric(tri, "x") and not mirror_symmetric(tri, "y")   # y -> -y only
+    up = polygon_section(3, 5.0, phase_deg=90.0)                           # a corner on +Y
+    assert mirror_symmetric(up, "y") and not mirror_symmetric(up, "x")
+    assert not mirror_symmetric(polygon_section(4, 5.0, phase_deg=10.0), "x")
+
+
+def _curve(left: float, right: float):
+    """A V of depth against yaw with the given slopes (mm/rad) on each side of 0."""
+    ys = np.linspace(-10.0, 10.0, 41)
+    return ys, [(left if y < 0 else right) * abs(math.radians(y)) for y in ys]
+
+
+def test_probe_bias_from_the_slopes_of_the_v():
+    u, tilt, mu, lever = 1.5, 20.0, 0.1, 7.0                # needs a slope above mu x lever = 0.7
+    assert probe_bias_deg(*_curve(2.0, 2.0), u, tilt, mu, lever)[0] == 0.0
+    want = u * (1.0 + 1.0 / math.tan(math.radians(tilt)))
+    b, why = probe_bias_deg(*_curve(2.0, 0.1), u, tilt, mu, lever)      # only the negative side turns
+    assert b == pytest.approx(-want, abs=1e-12) and "steep side" in why
+    assert probe_bias_deg(*_curve(0.1, 2.0), u, tilt, mu, lever)[0] == pytest.approx(want, abs=1e-12)
+    assert probe_bias_deg(*_curve(0.5, 0.6), u, tilt, mu, lever)[0] is None
+
+
+@dataclass(frozen=True)
+class _Turned:
+    """An orientation given by its matrix (the kernel reads matrix() and tilt_deg)."""
+
+    m: np.ndarray
+    tilt_deg: float
+    tilt_axis: str = "x"
+    yaw_deg: float = 0.0
+
+    def matrix(self) -> np.ndarray:
+        return self.m
+
+
+def _rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
+
+
+def _rz(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+def _best_turn(hole, peg, tilt_deg, dp_deg):
+    """The turn about the peg axis (deg) with the deepest stable point, peg at Rx(tilt) Rz(phi)
+    Ry(dp): a 0.25 deg grid, then a parabola through the lowest three."""
+    phis = np.arange(-6.0, 6.001, 0.25)
+    zs = []
+    for phi in phis:
+        sc = Scene(hole, peg, _Turned(_rx(math.radians(tilt_deg)) @ _rz(math.radians(phi)) @ _ry(math.radians(dp_deg)),
+                                      tilt_deg))
+        zs.append(_stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), 1e-5)[1])
+    k = int(np.argmin(zs))
+    z0, z1, z2 = zs[k - 1], zs[k], zs[k + 1]
+    return float(phis[k] + 0.25 * 0.5 * (z0 - z2) / (z0 - 2 * z1 + z2))
+
+
+def test_the_corner_turns_the_peg_by_the_cross_tilt_over_tan_theta_and_the_mirror_cancels_it():
+    """Square 6.0 in 6.07 (circumradii): with a cross-tilt error dp the deepest turn is not the
+    mouth's yaw but about dp / tan(theta) (the corner of the end face that points down the tilt
+    is the lowest: sin(theta) phi = dp cos(theta) to first order); at -theta the same dp turns it
+    the other way, so the mean of the mirrored pair is the yaw alone."""
+    pair = polygon_pair(4, 6.0, 6.07, depth=15.0)
+    res = analyze_region(pair, friction=0.1)
+    tilt = res.tilt_deg
+    hole, peg = HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg)
+    dp = 0.5
+    plus = _best_turn(hole, peg, tilt, dp)
+    minus = _best_turn(hole, peg, -tilt, dp)
+    assert plus == pytest.approx(dp / math.tan(math.radians(tilt)), rel=0.25)
+    assert 0.5 * (plus + minus) == pytest.approx(0.0, abs=0.1)
+    assert abs(_best_turn(hole, peg, tilt, 0.0)) <= 0.05
+
+
+def test_the_mirrored_probe_is_the_kernels_stable_point_at_minus_theta():
+    pair = polygon_pair(4, 6.0, 6.07, depth=15.0)
+    plan = plan_insertion(pair)
+    mirrored, main = plan.yaw_probes
+    assert main.tilt_deg == plan.tilt_deg and mirrored.tilt_deg == -plan.tilt_deg
+    sc = Scene(HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg), Orientation("x", -plan.tilt_deg, 0.0))
+    q, z = _stable_z(sc, np.array(mirrored.stable_mm[:2]), 1e-5)
+    assert (float(q[0]), float(q[1]), z) == pytest.approx(mirrored.stable_mm, abs=2e-3)
+    assert main.stable_mm == pytest.approx(plan.stages[0].stable.position_mm, abs=1e-12)
+
+
+def test_a_pair_that_is_not_its_own_mirror_image_gets_no_probe():
+    """A square turned 10 deg in the hole frame (no mirror image through either tilt plane):
+    no probe; the program keeps the yaw sweep and the note says the yaw error is not removed."""
+    from arie_cli.cspace.testing import make_pair
+
+    pair = make_pair([polygon_section(4, 6.0, phase_deg=10.0)], [30.0], [polygon_section(4, 6.07, phase_deg=10.0)],
+                     [15.0], through=False)
+    plan = plan_insertion(pair)
+    assert plan.yaw_probes == () and plan.yaw_sweep_deg > 0
+    assert any(n.startswith("no yaw probe") and "mirror image" in n and "not removed" in n for n in plan.notes)
