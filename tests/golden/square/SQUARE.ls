@@ -7,7 +7,7 @@ CREATE		= DATE 26-01-01  TIME 00:00:00;
 MODIFIED	= DATE 26-01-01  TIME 00:00:00;
 FILE_NAME	= ;
 VERSION		= 0;
-LINE_COUNT	= 51;
+LINE_COUNT	= 90;
 MEMORY_SIZE	= 0;
 PROTECT		= READ_WRITE;
 TCD:  STACK_SIZE	= 0,
@@ -29,47 +29,86 @@ CONTROL_CODE	= 00000000 00000000;
    8:L P[2] 10mm/sec FINE ;
    9:  !slow down 5 mm above ;
   10:L P[3] 100mm/sec FINE ;
-  11:  !soft float on ;
-  12:  !float x,y,z cap 20 N ;
-  13:  SOFTFLOAT[1] ;
-  14:  !stage 1: push to stable point ;
-  15:L P[4] 2mm/sec FINE ;
-  16:  !yaw align +-1.5 deg ;
-  17:L P[5] 2mm/sec FINE ;
-  18:L P[6] 2mm/sec FINE ;
-  19:L P[4] 2mm/sec FINE ;
-  20:  !stage 1: rotate back to 0.0 ;
-  21:L P[7] 2mm/sec FINE ;
-  22:L P[8] 2mm/sec FINE ;
-  23:L P[9] 2mm/sec FINE ;
-  24:L P[10] 2mm/sec FINE ;
-  25:L P[11] 2mm/sec FINE ;
-  26:L P[12] 2mm/sec FINE ;
-  27:L P[13] 2mm/sec FINE ;
-  28:L P[14] 2mm/sec FINE ;
-  29:L P[15] 2mm/sec FINE ;
-  30:L P[16] 2mm/sec FINE ;
-  31:  !depth check 15.0 mm ;
-  32:  FOLLOW UP ;
-  33:  PR[90]=LPOS ;
-  34:  R[151]=PR[90,3]+15.000 ;
-  35:  R[151]=(ABS[R[151]]) ;
-  36:  IF R[151]>0.500,JMP LBL[90] ;
-  37:  !soft float off ;
-  38:  SOFTFLOAT END ;
-  39:  R[150]=1 ;
-  40:  END ;
-  41:  LBL[90:ARIE FAILED] ;
-  42:  !error: stop condition failed ;
-  43:  FOLLOW UP ;
+  11:  !yaw probe at +-19.2 deg ;
+  12:  !probe 1: corner into corner ;
+  13:L P[4] 10mm/sec FINE ;
+  14:  PR[91]=JPOS ;
+  15:  SOFTFLOAT[2] ;
+  16:L P[5] 2mm/sec FINE ;
+  17:  WAIT 4.00(sec) ;
+  18:  FOLLOW UP ;
+  19:  PR[90]=JPOS ;
+  20:  R[153]=PR[91,6]-PR[90,6] ;
+  21:  IF (R[153]>180) THEN ;
+  22:  R[153]=R[153]-360 ;
+  23:  ENDIF ;
+  24:  IF (R[153]<(-180)) THEN ;
+  25:  R[153]=R[153]+360 ;
+  26:  ENDIF ;
+  27:  SOFTFLOAT END ;
+  28:L P[4] 10mm/sec FINE ;
+  29:  !probe 2: corner into corner ;
+  30:L P[3] 10mm/sec FINE ;
+  31:  PR[91]=JPOS ;
+  32:  SOFTFLOAT[2] ;
+  33:L P[6] 2mm/sec FINE ;
+  34:  WAIT 4.00(sec) ;
+  35:  FOLLOW UP ;
+  36:  PR[90]=JPOS ;
+  37:  R[154]=PR[91,6]-PR[90,6] ;
+  38:  IF (R[154]>180) THEN ;
+  39:  R[154]=R[154]-360 ;
+  40:  ENDIF ;
+  41:  IF (R[154]<(-180)) THEN ;
+  42:  R[154]=R[154]+360 ;
+  43:  ENDIF ;
   44:  SOFTFLOAT END ;
-  45:  PR[90]=LPOS ;
-  46:  PR[90,3]=PR[90,3]+30.000 ;
-  47:L PR[90] 10mm/sec FINE ;
-  48:L P[1] 20mm/sec FINE ;
-  49:  R[150]=2 ;
-  50:  MESSAGE[ARIE INSERT FAILED] ;
-  51:  ABORT ;
+  45:L P[3] 10mm/sec FINE ;
+  46:  R[152]=R[153] ;
+  47:  R[152]=R[152]+R[154] ;
+  48:  R[152]=R[152]/2 ;
+  49:  PR[92]=LPOS ;
+  50:  PR[92]=PR[92]-PR[92] ;
+  51:  PR[92,6]=R[152] ;
+  52:  !back above the push, yaw kept ;
+  53:L P[3] 10mm/sec FINE Tool_Offset,PR[92] ;
+  54:  !soft float on ;
+  55:  !float x,y,z cap 20 N ;
+  56:  SOFTFLOAT[1] ;
+  57:  !stage 1: push to stable point ;
+  58:L P[6] 2mm/sec FINE Tool_Offset,PR[92] ;
+  59:  !stage 1: rotate back to 0.0 ;
+  60:L P[7] 2mm/sec FINE Tool_Offset,PR[92] ;
+  61:L P[8] 2mm/sec FINE Tool_Offset,PR[92] ;
+  62:L P[9] 2mm/sec FINE Tool_Offset,PR[92] ;
+  63:L P[10] 2mm/sec FINE Tool_Offset,PR[92] ;
+  64:L P[11] 2mm/sec FINE Tool_Offset,PR[92] ;
+  65:L P[12] 2mm/sec FINE Tool_Offset,PR[92] ;
+  66:L P[13] 2mm/sec FINE Tool_Offset,PR[92] ;
+  67:L P[14] 2mm/sec FINE Tool_Offset,PR[92] ;
+  68:L P[15] 2mm/sec FINE Tool_Offset,PR[92] ;
+  69:L P[16] 2mm/sec FINE Tool_Offset,PR[92] ;
+  70:  !depth check 15.0 mm ;
+  71:  FOLLOW UP ;
+  72:  PR[90]=LPOS ;
+  73:  R[151]=PR[90,3]+15.000 ;
+  74:  R[151]=(ABS[R[151]]) ;
+  75:  IF R[151]>0.500,JMP LBL[90] ;
+  76:  !soft float off ;
+  77:  SOFTFLOAT END ;
+  78:  R[150]=1 ;
+  79:  END ;
+  80:  LBL[90:ARIE FAILED] ;
+  81:  !error: stop condition failed ;
+  82:  FOLLOW UP ;
+  83:  SOFTFLOAT END ;
+  84:  PR[90]=LPOS ;
+  85:  PR[90,3]=PR[90,3]+30.000 ;
+  86:L PR[90] 10mm/sec FINE ;
+  87:L P[1] 20mm/sec FINE ;
+  88:  R[150]=2 ;
+  89:  MESSAGE[ARIE INSERT FAILED] ;
+  90:  ABORT ;
 /POS
 P[1]{
    GP1:
@@ -92,20 +131,20 @@ P[3]{
 P[4]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .000  mm,	Y =      .330  mm,	Z =     -.956  mm,
-	W =    19.199 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.321  mm,	Y =     -.893  mm,	Z =     7.326  mm,
+	W =   -19.199 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[5]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .000  mm,	Y =      .330  mm,	Z =     -.956  mm,
-	W =    19.193 deg,	P =     -.493 deg,	R =     1.417 deg
+	X =      .000  mm,	Y =     -.330  mm,	Z =     -.956  mm,
+	W =   -19.199 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[6]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      .000  mm,	Y =      .330  mm,	Z =     -.956  mm,
-	W =    19.193 deg,	P =      .493 deg,	R =    -1.417 deg
+	W =    19.199 deg,	P =      .000 deg,	R =      .000 deg
 };
 P[7]{
    GP1:
