@@ -94,7 +94,9 @@ def _tp(strategy: ir.Strategy) -> list[ir.Requirement]:
                                   f"{used}: Cartesian soft float in the tool frame, x, y, z and the rotation "
                                   "about the tool's Z soft, the rotations about the tool's X and Y stiff, "
                                   f"the push at or below {min(_force(strategy), 100.0):g} N; the probe reads the "
-                                  "turn from LPOS and keeps it with Tool_Offset",
+                                  "turn as the change of J6 (PR[]=JPOS), so the tool frame's Z must be parallel "
+                                  f"to J6's axis (cell tool_z_along_j6 = {strategy.cell.tool_z_along_j6:+d}), and "
+                                  "keeps it with Tool_Offset",
                                   SRC_SOFT_FLOAT_KB))
     return out
 

@@ -124,3 +124,19 @@ def test_a_pair_that_is_not_its_own_mirror_image_gets_no_probe():
     plan = plan_insertion(pair)
     assert plan.yaw_probes == () and plan.yaw_sweep_deg > 0
     assert any(n.startswith("no yaw probe") and "mirror image" in n and "not removed" in n for n in plan.notes)
+
+
+def test_a_one_sided_v_starts_the_probe_turned_at_the_kernels_stable_point_there():
+    """Triangles (corner on +X, sides 8.00 in 8.09): the corner meets the mouth's corner
+    askew, the V turns the peg from one side only, so the probes start turned by -+u (1 + 1 /
+    tan theta) and push to the kernel's own stable point at that turn (and its mirror image)."""
+    pair = polygon_pair(3, 8.00 / math.sqrt(3.0), 8.09 / math.sqrt(3.0))
+    plan = plan_insertion(pair)
+    mirrored, main = plan.yaw_probes
+    want = 1.5 * (1.0 + 1.0 / math.tan(math.radians(plan.tilt_deg)))
+    assert abs(main.bias_deg) == pytest.approx(want, abs=1e-9) and mirrored.bias_deg == -main.bias_deg
+    sc = Scene(HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg),
+               Orientation("x", plan.tilt_deg, plan.yaw_deg + main.bias_deg))
+    q, z = _stable_z(sc, np.array(main.stable_mm[:2]), 1e-5)
+    assert (float(q[0]), float(q[1]), z) == pytest.approx(main.stable_mm, abs=2e-3)
+    assert mirrored.stable_mm == pytest.approx((main.stable_mm[0], -main.stable_mm[1], main.stable_mm[2]), abs=1e-12)

@@ -133,9 +133,18 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
                                             float(first.tilt_deg), result.friction, float(sec.radius_mm))
             if bias is None:
                 probes, probe_why = (), "no yaw probe: " + bias_why + "; the yaw error is not removed"
-            else:
-                probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim, bias)
+            elif bias == 0.0:
                 probe_why += "; " + bias_why
+            else:
+                # the probe starts turned: its own region (stable point, basin, aim) at that turn
+                start = _region_at(pair, axis, float(first.tilt_deg), yaw + bias, result.friction)
+                if not start.exists:
+                    probes, probe_why = (), (f"no yaw probe: {bias_why}; but at that start turn the R^3 region is "
+                                             f"not an ARIE ({start.reason}); the yaw error is not removed")
+                else:
+                    probes, probe_why = probe_plan(pair, start.stable_point_mm, float(first.tilt_deg), axis,
+                                                   approach_xy(start, result.uncertainty_mm), bias)
+                    probe_why += "; " + bias_why
     if probe_why:
         notes.append(probe_why)
     notes.append(f"rotate back: {rb.reason}")
@@ -173,6 +182,18 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         target_depth_mm=depth, seated=seated, stages=tuple(stages),
         subspace="R3 (x, y, z), orientation fixed" + ("; yaw in (theta_z, z)" if polygon else ""),
         notes=tuple(notes), options=options)
+
+
+def _region_at(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float, friction: float) -> RegionEntry:
+    """The first stage's R^3 region at another yaw (the yaw probe's start turn)."""
+    from arie_cli.cspace.exact import HoleModel, PegModel
+    from arie_cli.cspace.heightmap import Orientation, Scene
+    from arie_cli.cspace.region import test_region
+
+    o = Orientation(axis, tilt_deg, yaw_deg)
+    t = test_region(Scene(HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg), o), friction=friction)
+    return RegionEntry(R3, axis, tilt_deg, yaw_deg, 0, t.exists, t.reason, t.stable_point_mm, t.lowest_point_depth_mm,
+                       t.capture_radius_mm, None, t.lowest_offset_mm, t.grid)
 
 
 def _schedule(e: RegionEntry, nxt: RegionEntry | None, result: CSpaceResult, depth: float,

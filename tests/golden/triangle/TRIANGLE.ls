@@ -133,25 +133,25 @@ P[3]{
 P[4]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .770  mm,	Y =    -2.338  mm,	Z =     6.974  mm,
+	X =     1.359  mm,	Y =    -2.770  mm,	Z =     6.974  mm,
 	W =   -19.108 deg,	P =     1.907 deg,	R =     5.487 deg
 };
 P[5]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =     -.245  mm,	Z =     -.976  mm,
+	X =      .532  mm,	Y =     -.824  mm,	Z =     -.713  mm,
 	W =   -19.108 deg,	P =     1.907 deg,	R =     5.487 deg
 };
 P[6]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .770  mm,	Y =     2.338  mm,	Z =     6.974  mm,
+	X =     1.359  mm,	Y =     2.770  mm,	Z =     6.974  mm,
 	W =    19.108 deg,	P =     1.907 deg,	R =    -5.487 deg
 };
 P[7]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .245  mm,	Z =     -.976  mm,
+	X =      .532  mm,	Y =      .824  mm,	Z =     -.713  mm,
 	W =    19.108 deg,	P =     1.907 deg,	R =    -5.487 deg
 };
 P[8]{
