@@ -140,3 +140,17 @@ def test_a_one_sided_v_starts_the_probe_turned_at_the_kernels_stable_point_there
     q, z = _stable_z(sc, np.array(main.stable_mm[:2]), 1e-5)
     assert (float(q[0]), float(q[1]), z) == pytest.approx(main.stable_mm, abs=2e-3)
     assert mirrored.stable_mm == pytest.approx((main.stable_mm[0], -main.stable_mm[1], main.stable_mm[2]), abs=1e-12)
+
+
+def test_no_probe_for_round_or_non_convex_sections():
+    from arie_cli.cspace.testing import round_pair
+    from arie_cli.cspace.yaw import probe_plan
+    from dataclasses import replace
+
+    assert probe_plan(round_pair(9.75, 9.80), (0.0, 0.0, 0.0), 10.0, "x", (0.0, 0.0))[0] == ()
+    sq = polygon_pair(4, 6.0, 6.07)
+    odd = replace(sq, peg=replace(sq.peg, layers=(replace(sq.peg.layers[0], section=replace(
+        sq.peg.layers[0].section, kind="nonconvex")),)))
+    probes, why = probe_plan(odd, (0.0, 0.0, 0.0), 19.0, "x", (0.0, 0.0))
+    assert probes == () and "non-convex" in why
+    assert probe_plan(sq, (0.0, 0.3, 0.0), 19.0, "x", (0.1, 0.9))[0]      # the same pair, convex: probes

@@ -108,6 +108,9 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     peg, bore = pair.peg.layers[0].section, (pair.hole.layers[0].section if pair.hole.layers else pair.hole.section)
     if peg.kind == "round" or bore.kind == "round":
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
+    if peg.kind != "convex_polygon" or bore.kind != "convex_polygon":
+        return (), ("no yaw probe: it is made for a convex polygon pair (a corner into the mouth's corner); "
+                    "the yaw error of this non-convex pair is not removed by it")
     if not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
         return (), (f"no yaw probe: the peg's or the bore's outline is not its own mirror image through the "
                     f"tilt plane (tilt about {axis}), so the mirrored probe would not cancel the cross-tilt "
