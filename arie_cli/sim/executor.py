@@ -32,7 +32,7 @@ from arie_cli import tolerances as tol
 from arie_cli.errors import ProgramError
 from arie_cli.sim.scene import Scene, hole_pieces, peg_geometry
 from arie_cli.sim.settings import SimSettings
-from arie_cli.sim.wrist import Wrist, axis_of, rot_wpr, wpr_of
+from arie_cli.sim.wrist import Wrist, axis_of, rot_wpr, rot_z, wpr_of
 
 VERDICTS = ("inserted", "jammed", "slipped_off", "timeout", "invalid")
 FREE_GAP_MM = 0.3          # free-space motion is integrated from this distance to the part on
@@ -122,6 +122,8 @@ class Executor:
         self.p = self.scene.p
         self.r_err = rot_wpr(error.dw_deg, error.dp_deg, error.dr_deg)
         self.offset = np.array([error.dx_mm, error.dy_mm, error.dz_mm])
+        self.kept_twist_deg = 0.0    # the turn about the tool Z the robot kept from a twist float
+        self.probe_turns_deg: tuple[float, ...] = ()   # what a yaw probe read, per probe
         self.t = 0.0
         self.n_steps = 0
         self.t_contact_phase: float | None = None
@@ -139,7 +141,10 @@ class Executor:
 
     # -- geometry ---------------------------------------------------------------------------
     def actual_wpr(self, pose: ir.Pose) -> tuple[float, float, float]:
-        return wpr_of(rot_wpr(pose.w_deg, pose.p_deg, pose.r_deg) @ self.r_err)
+        rc = rot_wpr(pose.w_deg, pose.p_deg, pose.r_deg)
+        if self.kept_twist_deg:
+            rc = rc @ rot_z(math.radians(self.kept_twist_deg))
+        return wpr_of(rc @ self.r_err)
 
     def actual_pos(self, pose: ir.Pose) -> np.ndarray:
         return np.array(pose.position_mm) + self.offset
@@ -226,8 +231,10 @@ class Executor:
                 placed = True
             elif isinstance(step, ir.SoftFloatOn):
                 self.wrist.set_float("x" in step.floating_axes, "y" in step.floating_axes)
+                self._twist_float("rz" in step.floating_axes)
             elif isinstance(step, ir.SoftFloatOff):
                 self.wrist.set_float(False, False)
+                self._twist_float(False)
             elif isinstance(step, ir.Push):
                 if not placed:
                     self.teleport(step.start)
@@ -237,6 +244,9 @@ class Executor:
                 self._rotate(step.poses, step.speed_deg_s, step.force_cap_n)
             elif isinstance(step, ir.YawAlign):
                 self._rotate(step.poses, step.speed_deg_s, step.force_cap_n)
+            elif isinstance(step, ir.YawProbe):
+                self._yaw_probe(step)
+                placed = True
             elif isinstance(step, ir.DepthCheck):
                 self._depth_check(step, steps[:i])
                 return
@@ -303,6 +313,44 @@ class Executor:
             prev = pose
         self._last_commanded = prev
         self.stall_ref = None
+
+    def _yaw_probe(self, step: ir.YawProbe) -> None:
+        """Each probe: to ``above`` (free space), soft float with the twist free, push, hold
+        ``dwell_s``, read the turn the robot made about the tool's Z (the twist the contact gave,
+        relative to the command), float off, back to ``above``; then keep the probes' mean turn
+        (a tool offset about Z, R_cmd @ Rz(kept) @ R_err for every later command)."""
+        if self.wrist.floating != (False, False) or self.wrist.twist_free:
+            raise ProgramError("the simulator runs a yaw probe only with soft float off before it")
+        turns = []
+        for above, target, expected, bias in zip(step.above, step.targets, step.expected, step.bias_deg):
+            self.teleport(above)
+            self.wrist.set_float(True, True)
+            self.wrist.set_twist_free(True)
+            travel = above.z_mm - target.z_mm
+            self._push(ir.Push(above, target, (0.0, 0.0, -1.0), step.force_cap_n, step.speed_mm_s, travel,
+                               "travel", expected, 0.0, stage=step.stage))
+            self._dwell(step.dwell_s)
+            turns.append(bias + self.wrist.twist_lag_deg())   # the robot's own reading after FOLLOW UP
+            self.wrist.set_twist_free(False)
+            self.wrist.set_float(False, False)
+            self.wrist.hold_z()
+            self.teleport(above)
+        self.kept_twist_deg += sum(turns) / len(turns)
+        self.probe_turns_deg = tuple(turns)
+
+    def _dwell(self, seconds: float) -> None:
+        """Hold the last commanded pose, push held, for ``seconds`` of simulated time."""
+        for _ in range(int(round(max(0.0, seconds) / self.settings.time_step_s))):
+            self.step()
+        self.stall_ref = None
+
+    def _twist_float(self, free: bool) -> None:
+        """Soft float about the peg's own axis on or off. Off after on: the robot keeps the turn
+        the contact gave the peg (FOLLOW UP): every later commanded orientation is turned by it
+        about the tool's Z, R_cmd @ Rz(kept) @ R_err."""
+        if self.wrist.twist_free and not free:
+            self.kept_twist_deg += self.wrist.twist_lag_deg()
+        self.wrist.set_twist_free(free)
 
     def _turn_about_tcp(self, wpr) -> None:
         """Command a new orientation about O_p, the program's TCP: the robot carries the grip
@@ -384,7 +432,8 @@ class Executor:
             if self.n_steps % 5:
                 continue
             st = self.wrist.state()
-            upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal))
+            upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal,
+                                                                              tol.SIM_PENETRATION_TOL_MM))
             if st.op_mm[2] <= z_goal + tol_mm:
                 if st.tilt_deg <= upright:
                     raise _Stop("inserted")
@@ -425,6 +474,10 @@ def nominal_duration_s(strategy: ir.Strategy) -> float:
                 prev = p
             if isinstance(st, ir.RotateBack) and st.poses:
                 z = st.poses[-1].z_mm
+        elif isinstance(st, ir.YawProbe):
+            for a, tg in zip(st.above, st.targets):
+                t += (a.z_mm - tg.z_mm) / max(st.speed_mm_s, 1e-9) + st.dwell_s   # the lift is free space
+            prev = st.above[-1] if st.above else prev
         elif isinstance(st, ir.DepthCheck) and z is not None:
             t += max(0.0, z - st.expected.z_mm) / max(speed, 1e-9)
     return t
@@ -436,10 +489,67 @@ def _width(section) -> float:
     return 2.0 * float(section.inradius_mm or section.circumradius_mm or 0.0)
 
 
-def _tilt_room_deg(pair, z_op_mm: float) -> float:
+def _half_planes(section) -> list[tuple[float, float, float]] | None:
+    """(nx, ny, d): the convex polygon section as {x : n . x <= d}, unit outward normals."""
+    pts = [tuple(map(float, v)) for v in section.outline]
+    if section.kind != "convex_polygon" or len(pts) < 3:
+        return None
+    out = []
+    for (ax, ay), (bx, by) in zip(pts, pts[1:] + pts[:1]):
+        ex, ey = bx - ax, by - ay
+        n = math.hypot(ex, ey)
+        if n < 1e-12:
+            continue
+        nx, ny = ey / n, -ex / n                     # outward for a CCW ring
+        out.append((nx, ny, nx * ax + ny * ay))
+    return out
+
+
+def translation_room_mm(peg_section, bore_section) -> float:
+    """The diameter (mm) of the set of offsets t of the peg's section that keep it inside the
+    bore's section (the Minkowski difference bore - peg): the most the peg's axis can move
+    sideways between the bottom and the top of the engaged length, which is the room a tilted
+    prism has in its bore. Round in round: 2 (R - r), the diametral clearance. Convex polygons:
+    {t : n_i . t <= d_i - h_peg(n_i)} over the bore's sides -- a square of side c for a square
+    peg in a square bore (c the width difference: the room is its diagonal, sqrt(2) c), an
+    equilateral triangle of side 2 sqrt(3) (r_bore - r_peg) for triangles. A polygon peg in a
+    round bore (a set bounded by arcs): 2 (R - r_circumscribed), which is less than the true
+    diameter. Other kinds: the width difference, as before."""
+    hp = _half_planes(bore_section)
+    if bore_section.kind == "round":
+        if peg_section.kind == "round":
+            return float(bore_section.diameter_mm) - float(peg_section.diameter_mm)
+        return 2.0 * (float(bore_section.radius_mm) - float(peg_section.radius_mm))
+    if hp is None or not (peg_section.kind == "round" or _half_planes(peg_section) is not None):
+        return _width(bore_section) - _width(peg_section)
+    peg_pts = [tuple(map(float, v)) for v in peg_section.outline]
+    cons = []
+    for nx, ny, d in hp:
+        h = (float(peg_section.radius_mm) if peg_section.kind == "round"
+             else max(nx * px + ny * py for px, py in peg_pts))
+        cons.append((nx, ny, d - h))
+    verts = []
+    for i in range(len(cons)):
+        for j in range(i + 1, len(cons)):
+            a1, b1, c1 = cons[i]
+            a2, b2, c2 = cons[j]
+            det = a1 * b2 - a2 * b1
+            if abs(det) < 1e-12:
+                continue
+            x, y = (c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det
+            if all(a * x + b * y <= c + 1e-9 for a, b, c in cons):
+                verts.append((x, y))
+    if not verts:
+        return 0.0
+    return max(math.dist(p, q) for p in verts for q in verts)
+
+
+def _tilt_room_deg(pair, z_op_mm: float, slack_mm: float = 0.0) -> float:
     """The tilt the bore leaves an inserted peg whose end is at ``z_op_mm`` (deg): for every peg
-    layer inside the bore, (bore width - layer width) / engaged length; the smallest wins.
-    A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be inserted."""
+    layer inside the bore, atan((translation room + 2 slack) / engaged length) -- the room from
+    :func:`translation_room_mm`, ``slack_mm`` the depth a contact may sink on either side; the
+    smallest wins. A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be
+    inserted; a 10.00 square in a 10.10 bore over 15 mm leans 0.54 deg along its diagonal."""
     room = math.inf
     for layer in pair.peg.layers:
         lo, hi = z_op_mm + min(layer.z_start_mm, layer.z_end_mm), z_op_mm + max(layer.z_start_mm, layer.z_end_mm)
@@ -452,9 +562,9 @@ def _tilt_room_deg(pair, z_op_mm: float) -> float:
         for hl in pair.hole.layers:
             if min(hl.z_start_mm, hl.z_end_mm) <= zc <= max(hl.z_start_mm, hl.z_end_mm):
                 bore = hl.section
-        gap = _width(bore) - _width(layer.section)
+        gap = translation_room_mm(layer.section, bore)
         if gap > 0:
-            room = min(room, math.atan2(gap, engaged))
+            room = min(room, math.atan2(gap + 2.0 * slack_mm, engaged))
     return 0.0 if room is math.inf else math.degrees(room)
 
 

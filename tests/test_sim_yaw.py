@@ -1,0 +1,94 @@
+"""Soft float about the peg's own axis (``"rz"`` among a SoftFloatOn's floating axes): the
+swing-twist split, and a pure yaw error of the peg in the grip removed by the push."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from arie_cli import ir
+from arie_cli.cspace.testing import polygon_pair
+from arie_cli.sim.executor import Executor, InitialError
+from arie_cli.sim.settings import SimSettings
+from arie_cli.sim.wrist import rot_z, twist_about_z
+from arie_cli.synthesis import strategy_for
+
+
+def _rx(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a):
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
+
+
+@pytest.mark.parametrize("swing_axis", [(1.0, 0.0), (0.6, -0.8)])
+@pytest.mark.parametrize("twist_deg", [-30.0, 1.0, 72.0])
+def test_twist_of_a_swing_times_a_twist_is_the_twist(twist_deg, swing_axis):
+    """rot = swing @ Rz(t), swing about a horizontal axis: the split gives t back exactly."""
+    ux, uy = swing_axis
+    a = math.radians(17.0)                       # Rodrigues about (ux, uy, 0)
+    k = np.array([[0, 0, uy], [0, 0, -ux], [-uy, ux, 0]])
+    swing = np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * k @ k
+    assert np.allclose(swing @ swing.T, np.eye(3), atol=1e-12)
+    got = math.degrees(twist_about_z(swing @ rot_z(math.radians(twist_deg))))
+    assert got == pytest.approx(twist_deg, abs=1e-9)
+    # and the other order (a twist first, then the swing) has the same twist
+    assert math.degrees(twist_about_z(rot_z(math.radians(twist_deg)) @ swing)) == pytest.approx(twist_deg, abs=1e-9)
+    # a rotation about z alone is all twist; one about a horizontal axis alone has none
+    assert math.degrees(twist_about_z(rot_z(math.radians(twist_deg)))) == pytest.approx(twist_deg, abs=1e-9)
+    assert twist_about_z(_rx(0.4) @ np.eye(3)) == 0.0 and twist_about_z(_ry(-0.7)) == 0.0
+
+
+def _without_probe(strategy: ir.Strategy) -> ir.Strategy:
+    """The same program with its yaw probe (and the move back above the push) left out."""
+    steps, skip = [], False
+    for s in strategy.steps:
+        if isinstance(s, ir.YawProbe):
+            skip = True
+            continue
+        if skip and isinstance(s, ir.SlowDown):
+            skip = False
+            continue
+        steps.append(s)
+    return dataclasses.replace(strategy, steps=tuple(steps))
+
+
+def _trial(strategy, error):
+    ex = Executor(strategy, SimSettings(), error)
+    r = ex.run()
+    return r, ex.probe_turns_deg, ex.kept_twist_deg
+
+
+def test_the_yaw_probe_removes_a_pure_yaw_error():
+    """A square peg (not the library's: circumradius 6.0 in 6.07, so it fits the bore up to
+    asin(6.07 / 6.0 sin 45 deg) - 45 deg = 0.67 deg of yaw) with only a 1.0 deg yaw error in
+    the grip: without the probe the grip spring (1e4 N mm/rad) keeps the error and the peg comes
+    upright on the mouth; the probe's mean turn is minus the error (within 0.25 deg) and the
+    trial inserts."""
+    strat = strategy_for(polygon_pair(4, 6.0, 6.07, depth=15.0))
+    assert strat.steps_of(ir.YawProbe)
+    r0, _, _ = _trial(_without_probe(strat), InitialError(dr_deg=1.0))
+    assert r0.verdict == "slipped_off", r0.message
+    r, turns, kept = _trial(strat, InitialError(dr_deg=1.0))
+    assert len(turns) == 2 and kept == pytest.approx(sum(turns) / 2, abs=1e-12)
+    assert kept + 1.0 == pytest.approx(0.0, abs=0.25), turns
+    assert r.verdict == "inserted", r.message
+
+
+def test_the_mirrored_probes_cancel_the_cross_tilt():
+    """With a cross-tilt error (dp 1.2 deg) as well, each probe's turn is off the yaw error by
+    the cross-tilt term (about dp / tan(theta) less the grip's give: over a degree), with
+    opposite signs; their mean is the yaw error within 0.35 deg and the trial inserts."""
+    strat = strategy_for(polygon_pair(4, 6.0, 6.07, depth=15.0))
+    err = InitialError(dp_deg=1.2, dr_deg=0.8)
+    r, turns, kept = _trial(strat, err)
+    a, b = (t + err.dr_deg for t in turns)
+    assert a * b < 0 and min(abs(a), abs(b)) > 1.0, turns
+    assert kept + err.dr_deg == pytest.approx(0.0, abs=0.35), turns
+    assert r.verdict == "inserted", r.message
