@@ -223,17 +223,22 @@ class SlowDown:
 
 @dataclass(frozen=True)
 class SoftFloatOn:
-    """Switch soft float on: ``floating_axes`` of the hole frame are not position-controlled.
-    ``"rz"`` among them frees the rotation about the peg's own axis Z_p (the tool's Z) while the
-    axis itself stays held; a later SoftFloatOn without it (or SoftFloatOff) keeps the turn the
-    contact gave (follow-up): later commanded orientations are turned by it about the tool's Z.
-    The condition ``condition_number`` must be set up so on the controller."""
+    """Switch soft float on: ``floating_axes`` (of "x", "y", "z") of the hole frame are not
+    position-controlled; the orientation stays held. (The turn about the peg's own axis is freed
+    only inside a YawProbe, which says how the turn it finds is kept.) The condition
+    ``condition_number`` must be set up so on the controller."""
 
     kind: ClassVar[str] = "soft_float_on"
     floating_axes: tuple[str, ...]
     condition_number: int
     stage: int = 0
     remark: str = "soft float on"
+
+    def __post_init__(self):
+        bad = [a for a in self.floating_axes if a not in ("x", "y", "z")]
+        if bad:
+            raise ProgramError(f"soft_float_on: floating_axes {bad} are not hole-frame axes x, y, z "
+                               "(a turn about the peg axis is freed only by a yaw_probe step)")
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,6 @@
-"""Soft float about the peg's own axis (``"rz"`` among a SoftFloatOn's floating axes): the
-swing-twist split, and a pure yaw error of the peg in the grip removed by the push."""
+"""Soft float about the peg's own axis (inside a YawProbe step): the swing-twist split, a pure
+yaw error of the peg in the grip removed by the probe, and SoftFloatOn refusing any axis but the
+hole frame's x, y, z (the back-ends hold the orientation there, so the simulator must too)."""
 
 from __future__ import annotations
 
@@ -92,3 +93,11 @@ def test_the_mirrored_probes_cancel_the_cross_tilt():
     assert a * b < 0 and min(abs(a), abs(b)) > 1.0, turns
     assert kept + err.dr_deg == pytest.approx(0.0, abs=0.35), turns
     assert r.verdict == "inserted", r.message
+
+
+def test_soft_float_on_takes_hole_frame_axes_only():
+    from arie_cli.errors import ProgramError
+
+    assert ir.SoftFloatOn(("x", "y", "z"), 1).floating_axes == ("x", "y", "z")
+    with pytest.raises(ProgramError, match="yaw_probe"):
+        ir.SoftFloatOn(("x", "y", "rz"), 1)

@@ -231,7 +231,6 @@ class Executor:
                 placed = True
             elif isinstance(step, ir.SoftFloatOn):
                 self.wrist.set_float("x" in step.floating_axes, "y" in step.floating_axes)
-                self._twist_float("rz" in step.floating_axes)
             elif isinstance(step, ir.SoftFloatOff):
                 self.wrist.set_float(False, False)
                 self._twist_float(False)
