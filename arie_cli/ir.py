@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import typing
 from dataclasses import dataclass, fields
 from typing import Any, ClassVar, Literal
@@ -45,7 +46,52 @@ FORMAT_NAME = "arie-program"
 FORMAT_VERSION = 1
 
 Axis = Literal["x", "y", "z"]
+# A tilt axis: a direction in the X_h Y_h plane. "x" (X_h) and "y" (Y_h), or "h<angle>": the
+# horizontal axis at <angle> deg from X_h toward Y_h (the analysis tilts a non-convex peg about
+# such an axis so that its lowest point is unique, Theorem 1). Named and read only here.
+TiltAxis = typing.NewType("TiltAxis", str)
+TILT_AXIS_PATTERN = r"^(x|y|h-?[0-9]+(\.[0-9]+)?)$"     # the JSON schema's form of a TiltAxis
 Vec3 = tuple[float, float, float]
+
+
+def tilt_axis_deg(axis: str) -> float:
+    """The angle (deg) from X_h toward Y_h of the tilt axis named ``axis`` (see TiltAxis)."""
+    if axis == "x":
+        return 0.0
+    if axis == "y":
+        return 90.0
+    if isinstance(axis, str) and re.fullmatch(TILT_AXIS_PATTERN, axis):
+        a = float(axis[1:])
+        if -180.0 < a <= 180.0:
+            return a
+    raise ValueError(f"tilt axis must be 'x', 'y' or 'h<deg>' (a horizontal axis at <deg> from "
+                     f"X_h, -180 < deg <= 180), not {axis!r}")
+
+
+def tilt_axis_name(angle_deg: float) -> str:
+    """The TiltAxis naming the horizontal axis at ``angle_deg`` from X_h (1e-6 deg): "x" for 0,
+    "y" for 90, else "h<deg>". An axis and its opposite are different tilts (the sign)."""
+    a = _clean_deg(round(float(angle_deg), 6))
+    if a == 0.0:
+        return "x"
+    if a == 90.0:
+        return "y"
+    return f"h{a:.6f}".rstrip("0").rstrip(".")
+
+
+def _rh(phi: float, a: float):
+    """Rotation by ``a`` (rad) about the horizontal axis at ``phi`` (rad) from X_h:
+    Rz(phi) Rx(a) Rz(-phi)."""
+    return _mm(_rz(phi), _mm(_rx(a), _rz(-phi)))
+
+
+def tilt_rotation(axis: str, tilt_rad: float):
+    """The 3x3 rotation (rows) of a tilt by ``tilt_rad`` about the TiltAxis ``axis``."""
+    if axis == "x":
+        return _rx(tilt_rad)
+    if axis == "y":
+        return _ry(tilt_rad)
+    return _rh(math.radians(tilt_axis_deg(axis)), tilt_rad)
 
 
 # --------------------------------------------------------------------------------------------
@@ -110,12 +156,10 @@ class Pose:
     def from_tilt(cls, x_mm: float, y_mm: float, z_mm: float, axis: str, tilt_deg: float,
                   yaw_deg: float = 0.0) -> "Pose":
         """The peg pose of the method: yaw ``yaw_deg`` about the peg's own axis Z_p, then tilt
-        ``tilt_deg`` about the hole's X_h or Y_h (Rot = Rt(tilt) @ Rz(yaw)), as W, P, R."""
+        ``tilt_deg`` about the hole's X_h, Y_h or a horizontal axis "h<deg>" (TiltAxis;
+        Rot = Rt(tilt) @ Rz(yaw)), as W, P, R."""
         t, y = math.radians(tilt_deg), math.radians(yaw_deg)
-        rt = _rx(t) if axis == "x" else _ry(t) if axis == "y" else None
-        if rt is None:
-            raise ValueError(f"tilt axis must be 'x' or 'y', not {axis!r}")
-        rot = _mm(rt, _rz(y))
+        rot = _mm(tilt_rotation(axis, t), _rz(y))
         m = [list(rot[i]) + [(x_mm, y_mm, z_mm)[i]] for i in range(3)] + [[0.0, 0.0, 0.0, 1.0]]
         p = cls.from_matrix(m)
         return cls(float(x_mm), float(y_mm), float(z_mm), p.w_deg, p.p_deg, p.r_deg)
@@ -196,15 +240,19 @@ class Approach:
 
 @dataclass(frozen=True)
 class Tilt:
-    """Rotate the peg about the hole's ``axis`` (x or y) to ``angle_deg``, in free space."""
+    """Rotate the peg about the hole's ``axis`` (a TiltAxis: x, y or h<deg>) to ``angle_deg``,
+    in free space."""
 
     kind: ClassVar[str] = "tilt"
-    axis: Axis
+    axis: TiltAxis
     angle_deg: float
     target: Pose
     speed_deg_s: float
     stage: int = 0
     remark: str = "tilt"
+
+    def __post_init__(self):
+        tilt_axis_deg(self.axis)        # a TiltAxis, else ValueError (a loaded program: ProgramError)
 
 
 @dataclass(frozen=True)
@@ -334,7 +382,7 @@ class RotateBack:
     step i+1 (hole frame); ``expected[i]`` the pose the analysis expects the peg to reach."""
 
     kind: ClassVar[str] = "rotate_back"
-    axis: Axis
+    axis: TiltAxis
     steps: int
     delta_deg: float
     poses: tuple[Pose, ...]
@@ -344,6 +392,9 @@ class RotateBack:
     hold_mm: float
     stage: int = 0
     remark: str = "rotate back"
+
+    def __post_init__(self):
+        tilt_axis_deg(self.axis)        # a TiltAxis, else ValueError (a loaded program: ProgramError)
 
 
 @dataclass(frozen=True)
@@ -409,13 +460,16 @@ class AnalysisSummary:
 
     case: Literal["round", "convex_polygon", "stepped", "nonconvex_subspace"]
     convex: bool
-    tilt_axis: Axis
+    tilt_axis: TiltAxis
     tilt_deg: float
     friction: float
     capture_radius_mm: float
     stable_points: tuple[Pose, ...]
     subspace: str = "R3 (x, y, z), orientation fixed"
     notes: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        tilt_axis_deg(self.tilt_axis)
 
 
 @dataclass(frozen=True)
@@ -602,6 +656,14 @@ def _decode(hint: Any, value: Any, where: str = "") -> Any:
         if isinstance(value, bool) or not isinstance(value, int):
             raise _FieldError(f"{at}expected an integer, got {value!r}")
         return value
+    if hint is TiltAxis:
+        if not isinstance(value, str):
+            raise _FieldError(f"{at}expected a tilt axis name, got {value!r}")
+        try:
+            tilt_axis_deg(value)
+        except ValueError as e:
+            raise _FieldError(f"{at}{e}") from e
+        return value
     if hint in (str,):
         if not isinstance(value, str):
             raise _FieldError(f"{at}expected a string, got {value!r}")
@@ -649,4 +711,5 @@ def _decode(hint: Any, value: Any, where: str = "") -> Any:
 
 __all__ = ["FORMAT_NAME", "FORMAT_VERSION", "Pose", "Cell", "Approach", "Tilt", "SlowDown",
            "SoftFloatOn", "SoftFloatOff", "Push", "YawAlign", "YawProbe", "RotateBack", "DepthCheck", "Retract",
-           "Step", "STEP_TYPES", "ErrorBranch", "Stage", "AnalysisSummary", "Requirement", "Strategy"]
+           "Step", "STEP_TYPES", "ErrorBranch", "Stage", "AnalysisSummary", "Requirement", "Strategy",
+           "TiltAxis", "TILT_AXIS_PATTERN", "tilt_axis_deg", "tilt_axis_name", "tilt_rotation"]

@@ -77,7 +77,8 @@ def test_steps_of_and_types():
     (lambda d: d.update(format_version=99), "unsupported format_version"),
     (lambda d: d["steps"][0].update(kind="jump"), "unknown step kind"),
     (lambda d: d["steps"][0].update(speed_mm_s="fast"), "expected a number"),
-    (lambda d: d["steps"][1].update(axis="q"), "is not one of"),
+    (lambda d: d["steps"][1].update(axis="q"), "tilt axis must be"),
+    (lambda d: d["steps"][1].update(axis="h200"), "tilt axis must be"),
     (lambda d: d.pop("cell"), "malformed"),
 ])
 def test_malformed_programs_raise_program_error(mutate, message):

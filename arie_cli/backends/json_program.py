@@ -51,6 +51,8 @@ def _type_schema(hint) -> dict:
         return {"type": "number"}
     if hint is int:
         return {"type": "integer"}
+    if hint is ir.TiltAxis:
+        return {"type": "string", "pattern": ir.TILT_AXIS_PATTERN}
     if hint is str:
         return {"type": "string"}
     if hint is bool:

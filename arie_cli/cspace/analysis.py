@@ -7,6 +7,17 @@ uncertainty_deg=1.5, uncertainty_mm=0.5, progress=None) -> CSpaceResult`
 
 All results are in the hole frame, mm and degrees; ``CSpaceResult.to_json()`` gives the keys
 of ``arie analyze`` (rounded, deterministic).
+
+Non-convex pairs (Algorithm 1's else-branch; ``pair.convex`` False): Omega is not convex, so
+the R^3 region is searched in subspaces, in this order, each reported in ``arie[]`` with its
+reason, the first ARIE kept: the tilt about the chosen axis (X_h), the other (Y_h), then tilts
+whose end falls toward a corner of the mouth (:func:`corner_tilt_axes`: re-entrant corners --
+the diagonal between two arms -- then convex ones), then horizontal axes every
+``_AXIS_STEP_DEG`` deg, then larger tilts. In each, the stable point is the minimum the
+aligned peg descends to and the starts are a disc of O_p inside its basin
+(``region.test_region(capture="basin")``); the (theta_z, z) entry counts only at a yaw where
+the peg fits the bore upright. Where none is an ARIE, ``plan`` names every region and the
+largest position error one of them covers.
 """
 
 from __future__ import annotations
@@ -33,6 +44,8 @@ from arie_cli.tolerances import (
 
 _ND = 6          # decimals in JSON (mm: 1 nm; deg: 1e-6)
 _MAX_TILT_TRY_DEG = RANGES["tilt_deg"].hi    # the largest tilt Algorithm 1 tries (= the --tilt bound)
+_CORNER_TURN_DEG = 10.0          # an outline vertex turning more than this is a corner (not an arc's facet)
+_AXIS_STEP_DEG = 15.0            # then horizontal tilt axes this far apart around the full turn
 # The yaw sweep orders depths: each is searched to _YAW_XTOL_MM (its z within ~1e-4 mm; on the
 # library adjacent samples differ by 4e-3 mm or more), and that search goes on to
 # _YAW_FINE_XTOL_MM wherever two depths the decision compares are within _YAW_TIE_MM.
@@ -68,6 +81,11 @@ class RegionEntry:
     worst_error_deg: tuple[float, float, float] | None = None   # the error limiting the capture
     errors_checked: int = 0
     error_points: tuple = field(default=(), compare=False, repr=False)   # ((error, O_p), ...)
+    # None: capture_radius_mm is about the hole axis, for L_p; else the O_p (x, y) it is about
+    capture_centre_mm: tuple[float, float] | None = None
+    # a region with a strict stable point reached from a disc of starts: the largest position
+    # error per coordinate (mm) that disc covers (radius / sqrt 2); None otherwise
+    covers_up_to_mm: float | None = None
 
     def to_json(self) -> dict:
         d = {"subspace": list(self.subspace),
@@ -85,6 +103,8 @@ class RegionEntry:
             d["worst_case"] = {"orientations": self.errors_checked,
                                "limiting_error_deg": None if self.worst_error_deg is None else
                                [_r(v) for v in self.worst_error_deg]}
+        if self.capture_centre_mm is not None:
+            d["capture_centre_mm"] = [_r(v) for v in self.capture_centre_mm]
         return d
 
 
@@ -151,9 +171,11 @@ class CSpaceResult:
 
 
 def _entry(test: RegionTest, o: Orientation, stage: int, extra: str = "") -> RegionEntry:
+    covers = test.capture_radius_mm / math.sqrt(2.0) if test.exists else None
     return RegionEntry(("x", "y", "z"), o.tilt_axis, o.tilt_deg, o.yaw_deg, stage, test.exists,
                        test.reason + extra, test.stable_point_mm, test.lowest_point_depth_mm,
-                       test.capture_radius_mm, None, test.lowest_offset_mm, test.grid)
+                       test.capture_radius_mm, None, test.lowest_offset_mm, test.grid,
+                       capture_centre_mm=test.capture_centre_mm, covers_up_to_mm=covers)
 
 
 def _stages(pair: PairFeatures) -> list[int]:
@@ -193,8 +215,11 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     polygon = pair.peg.layers[0].section.kind != "round" or bore.kind != "round"
     clock = _Clock(CSPACE_ANALYSIS_MAX_S, pair.peg.source or None)
     peg = PegModel.from_features(pair.peg)   # the whole peg (upper layers follow the lower): built once
+    # a non-convex pair: the starts are a disc inside the basin, not about the hole axis
+    # (region.test_region, capture="basin"), and the tilt axes tried include horizontal axes
+    # other than X_h and Y_h (_candidates)
     setup = _Setup(pair, hole, peg, bore, tilt_deg, tilt_axis, friction, uncertainty_deg, uncertainty_mm, polygon,
-                   say, clock, {})
+                   say, clock, {}, "axis" if pair.convex else "basin")
     entries: list[RegionEntry] = []
     found: _Chain | None = None
     if len(stages) > 1 and stepped == "single":
@@ -214,7 +239,8 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     yaw_curve = None
     if bore.kind != "round" and chosen:
         say("(theta_z, z): depth against yaw")
-        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock, setup.tests)
+        e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock, setup.tests,
+                                      setup.capture)
         entries.append(e2)
     if chosen:
         say("rotate-back schedule")
@@ -248,6 +274,7 @@ class _Setup:
     say: Callable[[str], None]
     clock: "_Clock"
     tests: dict                      # the R^3 tests done so far (see _region_test)
+    capture: str = "axis"            # region.test_region's capture: "axis" or "basin" (non-convex)
 
 
 class _Clock:
@@ -307,16 +334,23 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
             why = reason0 = f"{why}; {best_yaw[1]}"
         for o in _candidates(t, tilt_axis, mt, polygon or not _round_pair(pair),
                              None if best_yaw is None else best_yaw[0],
-                             larger_tilts=tilt_deg is None):
+                             larger_tilts=tilt_deg is None,
+                             corner_axes=None if pair.convex else corner_tilt_axes(bore)):
             say(f"stage {stage}: R^3 region at tilt {o.tilt_deg:.2f} deg about {o.tilt_axis}")
-            setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {o.tilt_deg:.2f} deg")
+            setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {o.tilt_deg:.2f} deg "
+                              f"about {o.tilt_axis}")
             scene = Scene(hole, peg, o)
-            test = _region_test(setup.tests, scene, friction, stage)
+            test = _region_test(setup.tests, scene, friction, stage, capture=setup.capture)
             e = _entry(test, o, stage)
             if found is None and e.exists and chosen:
                 e = _back_project(e, scene, chosen[-1][0], friction)
             elif e.exists and not chosen:
-                e = _covers(_robust(setup, e, stage), uncertainty_mm)
+                # a non-convex pair tries many regions: one whose nominal capture does not cover
+                # the position error is not worth the orientation-error set (the worst case is
+                # no larger)
+                e = _covers(e, uncertainty_mm) if not pair.convex else e
+                if e.exists:
+                    e = _covers(_robust(setup, e, stage), uncertainty_mm)
             entries.append(e)
             if e.exists:
                 found = (e, scene)
@@ -331,16 +365,18 @@ def _chain(setup: _Setup, stages: list[int], single: bool = False) -> _Chain:
     return _Chain(entries, chosen, min_tilt0, tilt0, reason0)
 
 
-def _region_test(tests: dict, scene: Scene, friction: float, layer: int, coarse: bool = False) -> RegionTest:
+def _region_test(tests: dict, scene: Scene, friction: float, layer: int, coarse: bool = False,
+                 capture: str = "axis") -> RegionTest:
     """test_region of ``scene``, done once per (peg and hole model, orientation, friction,
-    layer) in one analysis: the yaw subspace's test at its deepest yaw is usually the test of
-    the stage's own orientation (yaw 0), already done by the stage's search."""
+    layer, capture) in one analysis: the yaw subspace's test at its deepest yaw is usually the
+    test of the stage's own orientation (yaw 0), already done by the stage's search."""
     o = scene.orientation
     key = (id(scene.hole), id(scene.peg_model), o.tilt_axis, float(o.tilt_deg), float(o.yaw_deg),
-           tuple(float(a) for a in o.error_deg), float(friction), int(layer), bool(coarse))
+           tuple(float(a) for a in o.error_deg), float(friction), int(layer), bool(coarse), capture)
     got = tests.get(key)
     if got is None:
-        got = tests[key] = (scene, test_region(scene, friction=friction, layer=layer, coarse=coarse))   # the scene keeps the ids alive
+        got = tests[key] = (scene, test_region(scene, friction=friction, layer=layer, coarse=coarse,
+                                               capture=capture))   # the scene keeps the ids alive
     return got[1]
 
 
@@ -350,17 +386,37 @@ def _round_pair(pair: PairFeatures) -> bool:
 
 
 def _candidates(t: float, axis: str, min_tilt: float, try_other_axis: bool,
-                best_yaw: float | None = None, larger_tilts: bool = True):
+                best_yaw: float | None = None, larger_tilts: bool = True,
+                corner_axes: list[str] | None = None):
     """Orientations tried for one stage: a polygon peg in a round hole first at the yaw of the
     largest worst-case capture (:func:`_best_yaw`), then the chosen tilt at yaw 0, the other
-    axis (non-round pairs), then larger tilts (a tilt too small to hold a three-point contact,
-    or a sticking push) -- not when the tilt was forced (--tilt): a forced tilt is kept or the
-    stage has no ARIE."""
+    axis (non-round pairs), then -- a non-convex pair -- the tilts whose end falls toward a
+    corner of the mouth (``corner_axes``, :func:`corner_tilt_axes`) and the horizontal axes
+    every _AXIS_STEP_DEG deg from the chosen one around the full turn (a tilt's sign is its
+    axis' direction), then larger tilts (a tilt too small to hold a three-point contact, or a
+    sticking push) -- not when the tilt was forced (--tilt): a forced tilt is kept or the
+    stage has no ARIE.
+
+    Why other axes for a non-convex pair: about X_h or Y_h the tilted end's lowest edge may
+    lie along an edge of the mouth (L_p not unique, Theorem 1: a flat or valley floor), or the
+    second-lowest corner may rest on the top face between the mouth's arms from every start
+    near the axis; which direction the end falls along decides which arm enters first and
+    whether it is funnelled into a corner of the mouth."""
     if best_yaw is not None:
         yield Orientation(axis, t, best_yaw)
     yield Orientation(axis, t, 0.0)
     if try_other_axis:
         yield Orientation("y" if axis == "x" else "x", t, 0.0)
+    if corner_axes is not None:
+        from arie_cli.ir import tilt_axis_deg, tilt_axis_name
+
+        a0 = tilt_axis_deg(axis)
+        grid = [tilt_axis_name(a0 + k * _AXIS_STEP_DEG) for k in range(1, int(round(360.0 / _AXIS_STEP_DEG)))]
+        done = {axis, "y" if axis == "x" else "x"}
+        for name in list(corner_axes) + grid:
+            if name not in done:
+                done.add(name)
+                yield Orientation(name, t, 0.0)
     if not larger_tilts:
         return
     seen = {round(t, 6)}
@@ -442,7 +498,8 @@ def _robust(setup: "_Setup", e: RegionEntry, stage: int) -> RegionEntry:
     def test_at(err):
         setup.clock.check(f"stage {stage + 1}, the region at the orientation error {fmt_error(err)}")
         o = Orientation(e.tilt_axis, e.tilt_deg, e.yaw_deg, err)
-        return _region_test(setup.tests, Scene(setup.hole, setup.peg, o), setup.friction, stage, coarse=True)
+        return _region_test(setup.tests, Scene(setup.hole, setup.peg, o), setup.friction, stage, coarse=True,
+                            capture=setup.capture)   # a non-convex pair: the aligned peg's minimum
 
     setup.say(f"stage {stage}: the region over {len(errors)} orientation errors")
     rob = over_errors(e, test_at, errors, math.sqrt(2.0) * setup.uncertainty_mm)
@@ -463,6 +520,35 @@ def _robust(setup: "_Setup", e: RegionEntry, stage: int) -> RegionEntry:
                        "so the approach is aimed for the nominal orientation", **common)
     return replace(e, grid=HeightGrid(g.xs, g.ys, g.z, rob.basin),
                    reason=f"{e.reason}; {text}: the approach is aimed into that common basin", **common)
+
+
+def corner_tilt_axes(bore) -> list[str]:
+    """The tilt axes (ir.TiltAxis names) whose tilted end falls toward a corner of the mouth's
+    outline: for a corner at angle psi from the mouth's centre, the horizontal axis at psi + 90
+    deg (a tilt about "h<phi>" lowers the side at phi - 90). Re-entrant corners first (the end
+    falls toward the diagonal between two arms: both arm tips enter their slots and funnel the
+    peg in two directions), then the convex ones (one tip into the mouth's corner); each group
+    in the outline's order. Corners: vertices turning by more than _CORNER_TURN_DEG (a
+    tessellated arc's vertices are not)."""
+    from arie_cli.cspace.exact import section_curve
+    from arie_cli.ir import tilt_axis_name
+
+    p = section_curve(bore).poly
+    if p is None:
+        return []
+    c = p.mean(axis=0)
+    e1 = p - np.roll(p, 1, axis=0)
+    e2 = np.roll(p, -1, axis=0) - p
+    turn = np.degrees(np.arctan2(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0],
+                                 np.einsum("ij,ij->i", e1, e2)))       # CCW outline: > 0 convex
+    out: list[str] = []
+    for keep in (turn < -_CORNER_TURN_DEG, turn > _CORNER_TURN_DEG):
+        for k in np.nonzero(keep)[0]:
+            psi = math.degrees(math.atan2(p[k, 1] - c[1], p[k, 0] - c[0]))
+            name = tilt_axis_name(round(psi + 90.0, 3))
+            if name not in out:
+                out.append(name)
+    return out
 
 
 def _covers(e: RegionEntry, uncertainty_mm: float) -> RegionEntry:
@@ -493,7 +579,7 @@ def _back_project(e: RegionEntry, scene: Scene, prev: RegionEntry, friction: flo
 
 
 def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatures, clock: _Clock,
-                  tests: dict) -> tuple[RegionEntry, YawCurve]:
+                  tests: dict, capture: str = "axis") -> tuple[RegionEntry, YawCurve]:
     """Depth of the stable point against yaw about the peg axis; a 2-D ARIE in (theta_z, z)
     exists where that curve has a strict minimum whose descending range covers the yaw
     uncertainty."""
@@ -562,9 +648,15 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     rng = (float(yaws[lo] - ymin), float(yaws[hi] - ymin))
     strict = 0 < k < len(zs) - 1 or (lo == 0) != (hi == len(zs) - 1)
     sc = scene if ymin == o.yaw_deg else scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, ymin))
-    t = _region_test(tests, sc, friction, 0)
+    t = _region_test(tests, sc, friction, 0, capture=capture)   # the stage's own capture rule
     covers = rng[0] <= -unc_deg and rng[1] >= unc_deg
-    exists = bool(strict and covers and t.exists)
+    # the turn ends at the deepest yaw and the rest of the program holds it: for a non-convex
+    # pair it must be a yaw at which the peg's insertion layer fits the bore upright (the
+    # tilted peg may sit deepest with its arms or key turned off their slots). Convex pairs
+    # keep the yaw stage's own rule (issue 10 item 3, decided there).
+    bore = pair.hole.layers[0].section if pair.hole.layers else pair.hole.section
+    aligned = pair.convex or fits(pair.peg.layers[0].section, bore, 0.0, o.tilt_axis, math.radians(ymin))
+    exists = bool(strict and covers and aligned and t.exists)
     if exists:
         reason = (f"depth against yaw has a strict minimum at {ymin:.2f} deg; every yaw error in "
                   f"[{rng[0]:.2f}, {rng[1]:.2f}] deg descends to it (covers +-{unc_deg:g} deg)")
@@ -573,11 +665,14 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     elif not covers:
         reason = (f"the descending yaw range [{rng[0]:.2f}, {rng[1]:.2f}] deg does not cover the "
                   f"yaw uncertainty +-{unc_deg:g} deg")
+    elif not aligned:
+        reason = (f"depth against yaw is lowest at {ymin:.2f} deg, where the peg does not fit the "
+                  "bore upright: turning there leads away from the insertion")
     else:
         reason = "at the deepest yaw the R^3 region is not an ARIE: " + t.reason
     e = RegionEntry(("theta_z", "z"), o.tilt_axis, o.tilt_deg, ymin, 0, exists, reason,
                     t.stable_point_mm, t.lowest_point_depth_mm, t.capture_radius_mm, rng,
-                    t.lowest_offset_mm, t.grid)
+                    t.lowest_offset_mm, t.grid, capture_centre_mm=t.capture_centre_mm)
     return e, YawCurve(tuple(float(y) for y in yaws), tuple(float(z) for z in zs))
 
 

@@ -41,14 +41,17 @@ GOLD = (math.sqrt(5.0) - 1.0) / 2.0
 
 
 def rotation(tilt_axis: str, tilt_rad: float, yaw_rad: float = 0.0) -> np.ndarray:
-    """(3, 3) rotation peg frame -> hole frame: tilt about X_h or Y_h after yaw about Z_p."""
+    """(3, 3) rotation peg frame -> hole frame: tilt about X_h, Y_h or the horizontal axis
+    "h<deg>" (:data:`arie_cli.ir.TiltAxis`) after yaw about Z_p."""
     c, s = math.cos(tilt_rad), math.sin(tilt_rad)
     if tilt_axis == "x":
         rt = np.array([[1, 0, 0], [0, c, -s], [0, s, c]], dtype=float)
     elif tilt_axis == "y":
         rt = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], dtype=float)
     else:
-        raise ValueError(f"tilt axis must be 'x' or 'y', not {tilt_axis!r}")
+        from arie_cli.ir import tilt_rotation   # the one reading of an axis name
+
+        rt = np.array(tilt_rotation(tilt_axis, tilt_rad), dtype=float)
     cy, sy = math.cos(yaw_rad), math.sin(yaw_rad)
     rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]], dtype=float)
     return rt @ rz

@@ -354,8 +354,30 @@ def _failure(pair: PairFeatures, result: CSpaceResult) -> InfeasibleError:
     if e is None:
         return InfeasibleError("no strategy: the analysis tried no region", pair.peg.source or None)
     space = "R3 (x, y, z)" if e.subspace == R3 else "(" + ", ".join(e.subspace) + ")"
-    return InfeasibleError(f"no strategy: stage {e.stage + 1}, region {space} at tilt {e.tilt_deg:.2f} deg about "
-                           f"{e.tilt_axis}{_shape(pair)}: {e.reason}", pair.peg.source or None)
+    if pair.convex:
+        return InfeasibleError(f"no strategy: stage {e.stage + 1}, region {space} at tilt {e.tilt_deg:.2f} deg "
+                               f"about {e.tilt_axis}: {e.reason}", pair.peg.source or None)
+    # a non-convex pair: Algorithm 1 tried several subspaces; name each and what would help
+    mine = [f for f in failed if f.stage == e.stage]
+    listed = "; ".join(f"{i + 1}) {_space(f)} at {f.tilt_deg:.2f} deg about {f.tilt_axis}: {f.reason}"
+                       for i, f in enumerate(mine))
+    best = max((f for f in mine if f.covers_up_to_mm is not None), key=lambda f: f.covers_up_to_mm,
+               default=None)
+    if best is not None:
+        helps = (f"an ARIE exists for a position error up to {best.covers_up_to_mm:.3f} mm (now "
+                 f"{result.uncertainty_mm:g} mm): the region at {best.tilt_deg:.2f} deg about "
+                 f"{best.tilt_axis}, a capture disc of {best.capture_radius_mm:.3f} mm")
+    else:
+        helps = ("no region tried has a strict stable point reached from a disc of starts, so a "
+                 "smaller position error does not help")
+    helps += "; a mouth chamfer is not analysed for a non-convex bore (not supported)"
+    return InfeasibleError(f"no strategy: stage {e.stage + 1}{_shape(pair)}: none of the {len(mine)} "
+                           f"regions Algorithm 1 tried is an ARIE -- {listed}. What would make one "
+                           f"exist: {helps}", pair.peg.source or None)
+
+
+def _space(e: RegionEntry) -> str:
+    return "R3 (x, y, z)" if e.subspace == R3 else "(" + ", ".join(e.subspace) + ")"
 
 
 def _shape(pair: PairFeatures) -> str:

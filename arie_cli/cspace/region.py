@@ -63,6 +63,9 @@ class RegionTest:
     capture_radius_mm: float | None                         # about the hole axis, of L_p
     lowest_offset_mm: tuple[float, float, float]            # L_p - O_p, hole frame
     grid: HeightGrid | None
+    # None: the capture radius is about the hole axis, for L_p (the paper's). Otherwise the
+    # O_p (x, y) the capture disc is about (a non-convex mouth, ``capture="basin"``)
+    capture_centre_mm: tuple[float, float] | None = None
 
 
 def fine_z(scene: Scene, pts: np.ndarray) -> np.ndarray:
@@ -317,6 +320,25 @@ def _grid_basin(z: np.ndarray, h: float, friction: float, target: tuple[int, int
     return near.reshape(ny, nx) & np.isfinite(z), stuck
 
 
+def _grid_sink(z: np.ndarray, start: tuple[int, int]) -> tuple[int, int]:
+    """The grid cell where steepest descent (8 neighbours, frictionless) from ``start`` ends."""
+    ny, nx = z.shape
+    i, j = start
+    for _ in range(z.size):
+        best, bi, bj = 0.0, i, j
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                a, b = i + di, j + dj
+                if (di or dj) and 0 <= a < ny and 0 <= b < nx and np.isfinite(z[a, b]):
+                    s = (z[i, j] - z[a, b]) / math.hypot(di, dj)
+                    if s > best:
+                        best, bi, bj = s, a, b
+        if (bi, bj) == (i, j):
+            break
+        i, j = bi, bj
+    return i, j
+
+
 def slides(descent, rise_left, rise_right, friction: float) -> np.ndarray:
     """Does a peg pushed straight down slide where z* falls at slope ``descent`` along the way
     down and rises at slopes ``rise_left`` / ``rise_right`` square to it on either side?
@@ -370,12 +392,25 @@ def _minnorm_slope(u: np.ndarray, d: np.ndarray) -> np.ndarray:
 
 
 def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
-                window_mm: float | None = None, layer: int = 0, coarse: bool = False) -> RegionTest:
+                window_mm: float | None = None, layer: int = 0, coarse: bool = False,
+                capture: str = "axis") -> RegionTest:
     """Decide whether the R^3 region at the scene's orientation is an ARIE (see module doc).
     ``layer``: the peg layer whose lower end must be held at the mouth (the stage).
     ``coarse``: the stable point to CSPACE_ROTATE_BACK_XTOL_MM instead of the vertex to
     CSPACE_REFINE_XTOL_MM (a third of the cost; the worst-case analysis over the orientation
-    errors reports the spread of the stable point, not a pose a program moves to)."""
+    errors reports the spread of the stable point, not a pose a program moves to).
+
+    ``capture``: "axis" -- the paper's: the starts are L_p about the hole axis (Theorem 1: for a
+    convex pair every L_p inside the mouth descends), the basin's widest disc only where that
+    start sticks. "basin" -- a non-convex pair: Omega has several local minima (an arm or a key
+    in another arm's slot, or in the round part of the bore), so the stable point is the one
+    the aligned peg (O_p over the hole axis, where the rotate-back must end) descends to
+    (:func:`_grid_sink`); and with L_p inside the mouth another corner of the peg may rest on
+    the top face between the mouth's arms, so the capture is the larger of the disc about the
+    axis and the basin's widest disc (:func:`inscribed_disc`), whose centre the result names
+    (``capture_centre_mm``)."""
+    if capture not in ("axis", "basin"):
+        raise ValueError(f"capture must be 'axis' or 'basin', not {capture!r}")
     low = scene.peg.lowest_point()
     lo_off = (float(low[0]), float(low[1]), float(low[2]))
     hw = window_mm if window_mm is not None else scene.hole.mouth.rmax * (1.0 + CSPACE_GRID_MARGIN)
@@ -397,6 +432,11 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     i, j = np.unravel_index(int(np.argmin(z)), z.shape)
     if z[i, j] >= np.max(z) - CSPACE_STRICT_RISE_MM:
         return fail("z* is flat over the whole window: the peg rests on the top face")
+    if capture == "basin":
+        # a non-convex pair has several local minima (an arm or a key in another arm's slot or
+        # in the round part of the bore); the one that matters is where the aligned peg (O_p
+        # over the hole axis, where the rotate-back must end) descends to
+        i, j = _grid_sink(z, (int(np.argmin(np.abs(ys))), int(np.argmin(np.abs(xs)))))
     x0 = np.array([xs[j], ys[i]])
     xtol = CSPACE_ROTATE_BACK_XTOL_MM if coarse else CSPACE_REFINE_XTOL_MM
     q, zq = refine_min(scene, x0, 1.5 * h, xtol=xtol, planes=not coarse)
@@ -435,7 +475,7 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     if not basin[ti, tj]:
         return fail("the stable point is not reached from its own neighbourhood", sp, depth, grid)
     cap, capped = _capture_radius(scene, grid, stuck, lo_off, friction)
-    about = "the hole axis"
+    about, centre = "the hole axis", None
     # The basin need not hold the hole axis: a polygon end face nearly as wide as the mouth rests
     # on the top face on two corners when L_p is over the axis (vertex contacts, Theorem 3: on a
     # face interior or a gentle run of the rim, no slope to slide down). The robot can then still
@@ -445,9 +485,12 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
     # tilt is too small for that friction and Algorithm 1 raises it (an off-axis disc was tried
     # for round pegs: at mu 0.2 and 0.4 it gave plans the simulator inserts 0 times of 6-10).
     polygon_end = not any(pc.radius is not None for pc in scene.peg_model.pieces if pc.layer == layer)
-    r_in, (ax, ay) = inscribed_disc(grid) if cap <= h and polygon_end else (0.0, (0.0, 0.0))
+    # A non-convex pair ("basin": its pieces are prisms, a polygon end face) takes that disc
+    # whenever it is the larger.
+    r_in, (ax, ay) = inscribed_disc(grid) if (cap <= h and polygon_end) or capture == "basin" \
+        else (0.0, (0.0, 0.0))
     if r_in > cap:
-        cap, capped = r_in, False
+        cap, capped, centre = r_in, False, (float(ax), float(ay))
         about = f"L_p = ({ax + lo_off[0]:.3f}, {ay + lo_off[1]:.3f}) mm (the basin's widest part)"
     if cap <= h:
         why = (f"with friction mu = {friction:g} the push sticks: no start away from the stable "
@@ -459,7 +502,7 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
               f"point lies within {cap:.3f} mm of {about}")
     if capped:
         reason += " (capture radius limited by the analysed window)"
-    return RegionTest(True, reason, sp, depth, cap, lo_off, grid)
+    return RegionTest(True, reason, sp, depth, cap, lo_off, grid, centre)
 
 
 def inscribed_disc(grid: HeightGrid) -> tuple[float, tuple[float, float]]:

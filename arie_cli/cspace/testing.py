@@ -174,3 +174,87 @@ def prism_radial_reach(outline, length: float, rot, origin, z_lo: float, z_hi: f
         ends = [a + t * (b - a) for t in (t0, t1)]
         out.append(float(max(np.hypot(q[0], q[1]) for q in ends)))
     return out
+
+
+def cross_section(span: float, arm: float, phase_deg: float = 0.0) -> Section:
+    """A plus-shaped (cross) section: two bars ``span`` long and ``arm`` wide, the first bar
+    along ``phase_deg`` from +X (12 corners, CCW). Non-convex."""
+    s, a = span / 2.0, arm / 2.0
+    raw = ((-a, -s), (a, -s), (a, -a), (s, -a), (s, a), (a, a),
+           (a, s), (-a, s), (-a, a), (-s, a), (-s, -a), (-a, -a))
+    ph = math.radians(phase_deg)
+    c, sn = math.cos(ph), math.sin(ph)
+    pts = tuple((c * x - sn * y, sn * x + c * y) for x, y in raw)
+    return Section(kind="nonconvex", vertices=12, circumradius_mm=math.hypot(s, a),
+                   inradius_mm=math.hypot(a, a), outline=pts)
+
+
+def cross_pair(span: float, arm: float, clearance: float, depth: float = 15.0,
+               phase_deg: float = 0.0, peg_length: float = 30.0, through: bool = False) -> PairFeatures:
+    """A cross peg in a cross hole ``clearance`` larger in span and arm width (mm); the pair's
+    clearance is that (twice the gap of the centred outlines, as the part index has it)."""
+    import dataclasses
+
+    pair = make_pair([cross_section(span, arm, phase_deg)], [peg_length],
+                     [cross_section(span + clearance, arm + clearance, phase_deg)], [depth],
+                     through=through)
+    return dataclasses.replace(pair, clearance_mm=float(clearance))
+
+
+def prism_zstar_reference(outline, length: float, rot, mouth, x: float, y: float,
+                          z_hi: float = 20.0, tol: float = 1e-9) -> float:
+    """z* of a prism peg (``outline`` in the peg frame, any simple polygon, ``length`` up Z_p,
+    rotated by ``rot`` peg -> hole) over a straight bore of outline ``mouth`` (hole frame, a
+    flat top face at z = 0 around it), with O_p over (x, y): the lowest O_p height at which the
+    part of the peg below the mouth plane projects inside the mouth -- computed independently
+    of the kernel: the outline in shapely's constrained triangles, each triangle's prism cut
+    by the plane z = 0 and projected (hull of its corners below and its edges' crossings), the
+    union's vertices outside the mouth measured with shapely, bisection in z to ``tol`` mm.
+    Valid while the part below the mouth stays above the bore's bottom."""
+    import numpy as np
+    import shapely
+    from shapely.geometry import MultiPoint, Polygon
+    from shapely.ops import unary_union
+
+    poly = Polygon(outline)
+    tris = [np.asarray(t.exterior.coords)[:-1] for t in shapely.constrained_delaunay_triangles(poly).geoms]
+    m = Polygon(mouth)
+    rot = np.asarray(rot, dtype=float)
+    corners = []
+    for t in tris:
+        bot = np.column_stack([t, np.zeros(3)])
+        top = np.column_stack([t, np.full(3, float(length))])
+        corners.append((bot @ rot.T, top @ rot.T))
+
+    def pen(z: float) -> float:
+        parts = []
+        o = np.array([x, y, z])
+        for bot, top in corners:
+            b, tp = bot + o, top + o
+            pts = [p[:2] for p in np.vstack([b, tp]) if p[2] <= 0.0]
+            edges = [(b[i], b[(i + 1) % 3]) for i in range(3)] + \
+                    [(tp[i], tp[(i + 1) % 3]) for i in range(3)] + [(b[i], tp[i]) for i in range(3)]
+            for p, q in edges:
+                if (p[2] - 0.0) * (q[2] - 0.0) < 0.0:
+                    u = p[2] / (p[2] - q[2])
+                    pts.append((p + u * (q - p))[:2])
+            if len(pts) >= 3:
+                h = MultiPoint([tuple(v) for v in pts]).convex_hull
+                if h.area > 0:
+                    parts.append(h)
+        if not parts:
+            return 0.0
+        out = unary_union(parts).difference(m)
+        if out.is_empty:
+            return 0.0
+        geoms = getattr(out, "geoms", [out])
+        return max((m.exterior.distance(shapely.Point(c)) for g in geoms if hasattr(g, "exterior")
+                    for c in g.exterior.coords), default=0.0)
+
+    lo, hi = -float(length), float(z_hi)
+    if pen(hi) > tol:
+        raise ValueError("the peg does not clear the mouth at the highest z")
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if pen(mid) <= tol else (mid, hi)
+    return hi

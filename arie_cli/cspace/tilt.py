@@ -36,10 +36,17 @@ def _stretched_points(peg: Section, theta: float, axis: str, yaw: float) -> np.n
         pts = c.poly
     cy, sy = math.cos(yaw), math.sin(yaw)
     pts = pts @ np.array([[cy, sy], [-sy, cy]])
-    k = 1 if axis == "x" else 0
     pts = pts.copy()
-    pts[:, k] /= math.cos(theta)
-    return pts
+    if axis in ("x", "y"):
+        k = 1 if axis == "x" else 0
+        pts[:, k] /= math.cos(theta)
+        return pts
+    # a horizontal axis at phi from X_h: the section is stretched across it, along (-sin, cos)
+    from arie_cli.ir import tilt_axis_deg
+
+    phi = math.radians(tilt_axis_deg(axis))
+    d = np.array([-math.sin(phi), math.cos(phi)])
+    return pts + np.outer((pts @ d) * (1.0 / math.cos(theta) - 1.0), d)
 
 
 def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float = 0.0) -> bool:
