@@ -1,0 +1,170 @@
+/PROG  CROSS
+/ATTR
+OWNER		= MNEDITOR;
+COMMENT		= "ARIE nonconvex_s";
+PROG_SIZE	= 0;
+CREATE		= DATE 26-01-01  TIME 00:00:00;
+MODIFIED	= DATE 26-01-01  TIME 00:00:00;
+FILE_NAME	= ;
+VERSION		= 0;
+LINE_COUNT	= 51;
+MEMORY_SIZE	= 0;
+PROTECT		= READ_WRITE;
+TCD:  STACK_SIZE	= 0,
+      TASK_PRIORITY	= 50,
+      TIME_SLICE	= 0,
+      BUSY_LAMP_OFF	= 0,
+      ABORT_REQUEST	= 0,
+      PAUSE_REQUEST	= 0;
+DEFAULT_GROUP	= 1,*,*,*,*;
+CONTROL_CODE	= 00000000 00000000;
+/MN
+   1:  !ARIE nonconvex_subspace inser ;
+   2:  UFRAME_NUM=1 ;
+   3:  UTOOL_NUM=1 ;
+   4:  R[150]=0 ;
+   5:  !approach above the hole ;
+   6:L P[1] 100mm/sec FINE ;
+   7:  !tilt 19.2 deg about h151.213 ;
+   8:L P[2] 10mm/sec FINE ;
+   9:  !slow down 5 mm above ;
+  10:L P[3] 100mm/sec FINE ;
+  11:  !soft float on ;
+  12:  !float x,y,z cap 20 N ;
+  13:  SOFTFLOAT[1] ;
+  14:  !stage 1: push to stable point ;
+  15:L P[4] 2mm/sec FINE ;
+  16:  !yaw align +-1.5 deg ;
+  17:L P[5] 2mm/sec FINE ;
+  18:L P[6] 2mm/sec FINE ;
+  19:L P[4] 2mm/sec FINE ;
+  20:  !stage 1: rotate back to 0.0 ;
+  21:L P[7] 2mm/sec FINE ;
+  22:L P[8] 2mm/sec FINE ;
+  23:L P[9] 2mm/sec FINE ;
+  24:L P[10] 2mm/sec FINE ;
+  25:L P[11] 2mm/sec FINE ;
+  26:L P[12] 2mm/sec FINE ;
+  27:L P[13] 2mm/sec FINE ;
+  28:L P[14] 2mm/sec FINE ;
+  29:L P[15] 2mm/sec FINE ;
+  30:L P[16] 2mm/sec FINE ;
+  31:  !depth check 15.0 mm ;
+  32:  FOLLOW UP ;
+  33:  PR[90]=LPOS ;
+  34:  R[151]=PR[90,3]+15.000 ;
+  35:  R[151]=(ABS[R[151]]) ;
+  36:  IF R[151]>0.500,JMP LBL[90] ;
+  37:  !soft float off ;
+  38:  SOFTFLOAT END ;
+  39:  R[150]=1 ;
+  40:  END ;
+  41:  LBL[90:ARIE FAILED] ;
+  42:  !error: stop condition failed ;
+  43:  FOLLOW UP ;
+  44:  SOFTFLOAT END ;
+  45:  PR[90]=LPOS ;
+  46:  PR[90,3]=PR[90,3]+30.000 ;
+  47:L PR[90] 10mm/sec FINE ;
+  48:L P[1] 20mm/sec FINE ;
+  49:  R[150]=2 ;
+  50:  MESSAGE[ARIE INSERT FAILED] ;
+  51:  ABORT ;
+/POS
+P[1]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.872  mm,	Y =    -1.417  mm,	Z =    50.000  mm,
+	W =      .000 deg,	P =      .000 deg,	R =      .000 deg
+};
+P[2]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.872  mm,	Y =    -1.417  mm,	Z =    50.000  mm,
+	W =   -16.972 deg,	P =     9.112 deg,	R =    -1.362 deg
+};
+P[3]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.872  mm,	Y =    -1.417  mm,	Z =     7.094  mm,
+	W =   -16.972 deg,	P =     9.112 deg,	R =    -1.362 deg
+};
+P[4]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
+	W =   -16.972 deg,	P =     9.112 deg,	R =    -1.362 deg
+};
+P[5]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
+	W =   -16.736 deg,	P =     9.547 deg,	R =      .093 deg
+};
+P[6]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
+	W =   -17.196 deg,	P =     8.671 deg,	R =    -2.814 deg
+};
+P[7]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .043  mm,	Y =      .078  mm,	Z =      .025  mm,
+	W =   -15.250 deg,	P =     8.224 deg,	R =    -1.103 deg
+};
+P[8]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .027  mm,	Y =      .049  mm,	Z =     -.197  mm,
+	W =   -13.536 deg,	P =     7.328 deg,	R =     -.871 deg
+};
+P[9]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .013  mm,	Y =      .023  mm,	Z =     -.437  mm,
+	W =   -11.828 deg,	P =     6.426 deg,	R =     -.666 deg
+};
+P[10]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .000  mm,	Y =      .000  mm,	Z =     -.702  mm,
+	W =   -10.127 deg,	P =     5.519 deg,	R =     -.489 deg
+};
+P[11]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.010  mm,	Y =     -.019  mm,	Z =    -1.009  mm,
+	W =    -8.431 deg,	P =     4.606 deg,	R =     -.340 deg
+};
+P[12]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.019  mm,	Y =     -.034  mm,	Z =    -1.386  mm,
+	W =    -6.740 deg,	P =     3.690 deg,	R =     -.217 deg
+};
+P[13]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.025  mm,	Y =     -.046  mm,	Z =    -1.905  mm,
+	W =    -5.052 deg,	P =     2.770 deg,	R =     -.122 deg
+};
+P[14]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.017  mm,	Y =     -.031  mm,	Z =    -1.905  mm,
+	W =    -3.366 deg,	P =     1.848 deg,	R =     -.054 deg
+};
+P[15]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.008  mm,	Y =     -.015  mm,	Z =    -1.905  mm,
+	W =    -1.683 deg,	P =      .924 deg,	R =     -.014 deg
+};
+P[16]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =      .000  mm,	Y =      .000  mm,	Z =   -16.000  mm,
+	W =      .000 deg,	P =      .000 deg,	R =      .000 deg
+};
+/END
