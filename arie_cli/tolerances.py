@@ -118,6 +118,8 @@ CSPACE_WEDGE_JUMP_MM = 1e-3           # a z* jump this large next to the minimum
 CSPACE_ROTATE_BACK_MAX_STEP_DEG = 2.0    # largest rotate-back step considered, deg
 CSPACE_ROTATE_BACK_XTOL_MM = 1e-4        # rotate-back stable points: lateral tolerance, mm (0.1 um: far below
                                          # the basin margins the schedule tests; 1e-6 took 0.2 s more per crankshaft analysis)
+CSPACE_COARSE_XTOL_MM = 1e-3            # the orientation-error regions' stable points (cspace.uncertainty): 1 um,
+                                         # a report of their spread (1e-4 cost 0.5 s more per crankshaft analysis)
 CSPACE_YAW_SAMPLES = 13              # polygon yaw sweep samples over one symmetry period
 
 # --- ingest / features (ingest engineer) ----------------------------------------------------

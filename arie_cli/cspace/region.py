@@ -36,7 +36,8 @@ import numpy as np
 
 from arie_cli.cspace.heightmap import Scene
 from arie_cli.tolerances import (
-    CSPACE_FLAT_SLOPE, CSPACE_GRID_MARGIN, CSPACE_GRID_N, CSPACE_REFINE_XTOL_MM, CSPACE_ROTATE_BACK_XTOL_MM,
+    CSPACE_COARSE_XTOL_MM, CSPACE_FLAT_SLOPE, CSPACE_GRID_MARGIN, CSPACE_GRID_N, CSPACE_REFINE_XTOL_MM,
+    CSPACE_ROTATE_BACK_XTOL_MM,
     CSPACE_STRICT_RISE_MM, CSPACE_WEDGE_JUMP_MM,
 )
 
@@ -396,7 +397,7 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
                 capture: str = "axis") -> RegionTest:
     """Decide whether the R^3 region at the scene's orientation is an ARIE (see module doc).
     ``layer``: the peg layer whose lower end must be held at the mouth (the stage).
-    ``coarse``: the stable point to CSPACE_ROTATE_BACK_XTOL_MM instead of the vertex to
+    ``coarse``: the stable point to CSPACE_COARSE_XTOL_MM instead of the vertex to
     CSPACE_REFINE_XTOL_MM (a third of the cost; the worst-case analysis over the orientation
     errors reports the spread of the stable point, not a pose a program moves to).
 
@@ -438,7 +439,7 @@ def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
         # over the hole axis, where the rotate-back must end) descends to
         i, j = _grid_sink(z, (int(np.argmin(np.abs(ys))), int(np.argmin(np.abs(xs)))))
     x0 = np.array([xs[j], ys[i]])
-    xtol = CSPACE_ROTATE_BACK_XTOL_MM if coarse else CSPACE_REFINE_XTOL_MM
+    xtol = CSPACE_COARSE_XTOL_MM if coarse else CSPACE_REFINE_XTOL_MM
     q, zq = refine_min(scene, x0, 1.5 * h, xtol=xtol, planes=not coarse)
     sp = (float(q[0]), float(q[1]), float(zq))
     depth = -(zq + lo_off[2])
