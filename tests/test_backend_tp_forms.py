@@ -14,7 +14,7 @@ from arie_cli.backends.fanuc_tp import emit_tp
 from test_ir_fixtures import PLANNED_PAIRS, crankshaft_pair, production_strategy
 
 # Forms not quoted verbatim anywhere in shared/ but built only from quoted parts (two operands,
-# no negative literal); each says why it is believed safe.
+# no negative literal) -- one exception, PR[n]=JPOS, says so; each says why it is believed safe.
 EXTRA = {
     "R[n]=N": "constant assignment, the one-operand case of R[1]=R[1]+1",
     "R[n]=PR[n,i]+N": "a PR element as an operand (PR[10,3]=PR[10,3]+50) assigned to a register",
@@ -25,6 +25,20 @@ EXTRA = {
     "PR[n,i]=PR[n,i]-N": "PR[10,3]=PR[10,3]+50 with subtraction",
     "CALL NAME": "CALL NAME ; with the release program's name",
     "L PR[n] Nmm/sec TERM": "a PR target (L PR[1] R[1]mm/sec FINE) with a literal speed (L P[2] 20mm/sec FINE)",
+    # the yaw probe (issue 10): the kept turn and its arithmetic
+    "L P[n] Nmm/sec TERM Tool_Offset,PR[n]": "the motion option Tool_Offset,PR[n] that fanuc.md lists as "
+                                             "seen on real controllers, on an accepted motion",
+    "L P[n] Nmm/sec TERM Skip,LBL[n] Tool_Offset,PR[n]": "the two options fanuc.md lists as seen on real "
+                                                         "controllers, Skip,LBL[n] and Tool_Offset,PR[n], together",
+    "R[n]=R[n]": "register copy, the one-operand case of R[1]=R[1]+1",
+    "R[n]=R[n]-N": "R[1]=R[1]+1 with subtraction",
+    "R[n]=R[n]/N": "two-operand register arithmetic (R[1]=R[1]+1) with /",
+    "R[n]=PR[n,i]-PR[n,i]": "two PR elements as operands (PR[10,3]=PR[10,3]+50), at most two operands",
+    "PR[n]=PR[n]-PR[n]": "PR arithmetic with two operands (fanuc.md: a PR sum takes at most two operands)",
+    "PR[n,i]=R[n]": "a register into a PR element (the PR[10,3]=... target of PR[10,3]=PR[10,3]+50)",
+    "PR[n]=JPOS": "NOT built from quoted parts: the joint-space twin of the quoted PR[10]=LPOS (KAREL's "
+                  "CURJPOS in shared/corpus/karel/accepted reads the same joints); the yaw probe reads J6 "
+                  "with it. Believed, not verified on a controller",
 }
 
 

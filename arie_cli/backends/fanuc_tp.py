@@ -6,7 +6,8 @@ Every instruction form used here is one that a real controller accepted (see
 ``PR[n,i]=PR[n,i]+c`` (two operands), ``R[n]=(ABS[R[n]])``, ``IF R[n]>c,JMP LBL[m]``,
 ``MESSAGE[..]``, ``ABORT``; for the yaw probe ``WAIT t(sec)``, block ``IF (..) THEN`` and the
 motion option ``Tool_Offset,PR[n]`` (the kept turn about the tool's Z). Negative literals are never
-written (the sign goes into the operator), except ``(-180)`` inside a comparison's parentheses.
+written (the sign goes into the operator). ``PR[n]=JPOS`` (the yaw probe's J6 reading) and the
+register arithmetic of the probe are believed, not quoted: see tests/test_backend_tp_forms.py.
 """
 
 from __future__ import annotations
@@ -56,12 +57,14 @@ def _lines(prog: lw.LoweredProgram) -> list[TPLine]:
             add(f"PR[{op.pr}]=JPOS")
             first, second = (op.pr, op.ref) if op.j6_sign > 0 else (op.ref, op.pr)
             add(f"{r}=PR[{first},6]-PR[{second},6]")
-            # a J6 change across +-180 deg
+            # a J6 change across +-180 deg, into (-180, 180] with positive literals only: a
+            # difference in (-360, 360) is first brought below 180, then +360 and the same test
             add(f"IF ({r}>180) THEN")
             add(f"{r}={r}-360")
             add("ENDIF")
-            add(f"IF ({r}<(-180)) THEN")
             add(f"{r}={r}+360")
+            add(f"IF ({r}>180) THEN")
+            add(f"{r}={r}-360")
             add("ENDIF")
             if abs(op.bias_deg) > 1e-9:
                 add(f"{r}={_signed(r, op.bias_deg)}")
