@@ -62,10 +62,13 @@ class Scene:
 
     def __init__(self, hole: HoleModel, peg: PegModel, orientation: Orientation):
         self.hole, self.peg_model, self.orientation = hole, peg, orientation
-        self.peg: PosedPeg = peg.posed(orientation.matrix())
+        rot = orientation.matrix()
+        self.peg: PosedPeg = peg.posed(rot)
         kmax = max([f.chamfer_d / f.chamfer_w for f in hole.faces if f.chamfer_of is not None],
                    default=0.0)
-        self._use_top_circles = kmax * math.tan(math.radians(orientation.axis_tilt_deg)) >= 1.0
+        # the peg axis' tilt from Z_h, the orientation error included (from the matrix itself)
+        axis_tilt = math.acos(max(-1.0, min(1.0, float(rot[2][2]))))
+        self._use_top_circles = kmax * math.tan(axis_tilt) >= 1.0
 
     @classmethod
     def from_pair(cls, pair: PairFeatures, orientation: Orientation,
