@@ -14,18 +14,8 @@ from arie_cli import ir
 from arie_cli.cspace.testing import polygon_pair
 from arie_cli.sim.executor import Executor, InitialError
 from arie_cli.sim.settings import SimSettings
-from arie_cli.sim.wrist import rot_z, twist_about_z
+from arie_cli.sim.wrist import rot_wpr, rot_z, twist_about_z
 from arie_cli.synthesis import strategy_for
-
-
-def _rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def _ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
 
 
 @pytest.mark.parametrize("swing_axis", [(1.0, 0.0), (0.6, -0.8)])
@@ -43,7 +33,8 @@ def test_twist_of_a_swing_times_a_twist_is_the_twist(twist_deg, swing_axis):
     assert math.degrees(twist_about_z(rot_z(math.radians(twist_deg)) @ swing)) == pytest.approx(twist_deg, abs=1e-9)
     # a rotation about z alone is all twist; one about a horizontal axis alone has none
     assert math.degrees(twist_about_z(rot_z(math.radians(twist_deg)))) == pytest.approx(twist_deg, abs=1e-9)
-    assert twist_about_z(_rx(0.4) @ np.eye(3)) == 0.0 and twist_about_z(_ry(-0.7)) == 0.0
+    assert twist_about_z(rot_wpr(math.degrees(0.4), 0.0, 0.0)) == 0.0
+    assert twist_about_z(rot_wpr(0.0, math.degrees(-0.7), 0.0)) == 0.0
 
 
 def _without_probe(strategy: ir.Strategy) -> ir.Strategy:

@@ -59,13 +59,12 @@ def _lines(prog: lw.LoweredProgram) -> list[TPLine]:
             add(f"{r}=PR[{first},6]-PR[{second},6]")
             # a J6 change across +-180 deg, into (-180, 180] with positive literals only: a
             # difference in (-360, 360) is first brought below 180, then +360 and the same test
-            add(f"IF ({r}>180) THEN")
-            add(f"{r}={r}-360")
-            add("ENDIF")
-            add(f"{r}={r}+360")
-            add(f"IF ({r}>180) THEN")
-            add(f"{r}={r}-360")
-            add("ENDIF")
+            for k in range(2):
+                if k:
+                    add(f"{r}={r}+360")
+                add(f"IF ({r}>180) THEN")
+                add(f"{r}={r}-360")
+                add("ENDIF")
             if abs(op.bias_deg) > 1e-9:
                 add(f"{r}={_signed(r, op.bias_deg)}")
         elif isinstance(op, lw.KeepTurn):

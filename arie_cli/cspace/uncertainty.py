@@ -28,7 +28,7 @@ from typing import Callable
 
 import numpy as np
 
-from arie_cli.cspace.region import HeightGrid, RegionTest
+from arie_cli.cspace.region import HeightGrid, RegionTest, inscribed_disc
 
 
 def error_set(uncertainty_deg: float, yaw: bool) -> tuple[tuple[float, float, float], ...]:
@@ -81,13 +81,15 @@ def _room(mask: np.ndarray, h: float, axis_cell: tuple[int, int]) -> tuple[float
 
     if not mask.any():
         return 0.0, "no start"
-    d = distance_to_outside(mask) * h
     i, j = axis_cell
     if 0 <= i < mask.shape[0] and 0 <= j < mask.shape[1] and mask[i, j]:
+        d = distance_to_outside(mask) * h
         r = float(d[i, j]) - h
         if r > h:
             return min(r, float(d.max()) - h), "the hole axis"
-    return max(0.0, float(d.max()) - 2.0 * h), "the basin's widest part"
+    xs = h * np.arange(mask.shape[1])          # the disc's radius depends on the spacing only
+    ys = h * np.arange(mask.shape[0])
+    return inscribed_disc(HeightGrid(xs, ys, None, mask))[0], "the basin's widest part"
 
 
 def over_errors(nominal: RegionTest, test_at: Callable[[tuple[float, float, float]], RegionTest],
