@@ -29,6 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from arie_cli import interrupts
+
 _GLB_MAGIC = b"glTF"
 _CHUNK_JSON = 0x4E4F534A
 _CHUNK_BIN = 0x004E4942
@@ -51,7 +53,18 @@ class GlbMesh:
 
 
 def _translator():
-    """cascadio's ``to_glb_bytes`` and ``FileType`` without importing cascadio's package."""
+    """cascadio's ``to_glb_bytes`` and ``FileType`` without importing cascadio's package.
+
+    The loading runs with SIGINT/SIGTERM deferred (:mod:`arie_cli.interrupts`): it goes round
+    ``builtins.__import__``, whose wrapper defers every other import, and a ``KeyboardInterrupt``
+    raised inside the extension's initialisation deallocates the half-made module, which
+    crashed the process (SIGSEGV in cascadio's module dealloc, seen in 1 of ~50 interrupted
+    compiles under load)."""
+    with interrupts.deferred():
+        return _load_translator()
+
+
+def _load_translator():
     mod = sys.modules.get("cascadio._core")
     if mod is None and "cascadio" in sys.modules:
         mod = getattr(sys.modules["cascadio"], "_core", None)

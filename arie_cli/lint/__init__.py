@@ -24,9 +24,9 @@ _LAZY = {"lint_karel": "arie_cli.lint.karel", "lint_karel_lines": "arie_cli.lint
 
 def __getattr__(name: str):
     if name in _LAZY:
-        import importlib
-
-        return getattr(importlib.import_module(_LAZY[name]), name)
+        # through builtins.__import__ (not importlib.import_module), so that arie_cli.interrupts
+        # defers a Ctrl-C landing in the import as it does for every other one
+        return getattr(__import__(_LAZY[name], fromlist=[name]), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
