@@ -512,12 +512,18 @@ def translation_room_mm(peg_section, bore_section) -> float:
     {t : n_i . t <= d_i - h_peg(n_i)} over the bore's sides -- a square of side c for a square
     peg in a square bore (c the width difference: the room is its diagonal, sqrt(2) c), an
     equilateral triangle of side 2 sqrt(3) (r_bore - r_peg) for triangles. A polygon peg in a
-    round bore (a set bounded by arcs): 2 (R - r_circumscribed), which is less than the true
-    diameter. Other kinds: the width difference, as before."""
+    round bore: the offsets t with |v_i + t - c| <= R for every vertex v_i, an intersection of
+    discs (:func:`_disc_intersection_diameter`); for a square of circumradius r it is widest
+    along an edge normal, 2 (sqrt(R^2 - r^2 / 2) - r / sqrt 2), more than the 2 (R - r) along the
+    diagonal. Other kinds: the width difference, as before."""
     hp = _half_planes(bore_section)
     if bore_section.kind == "round":
         if peg_section.kind == "round":
             return float(bore_section.diameter_mm) - float(peg_section.diameter_mm)
+        if peg_section.outline:
+            c = np.asarray(bore_section.center_mm[:2], dtype=float)
+            centres = c[None, :] - np.asarray(peg_section.outline, dtype=float)[:, :2]
+            return _disc_intersection_diameter(centres, float(bore_section.radius_mm))
         return 2.0 * (float(bore_section.radius_mm) - float(peg_section.radius_mm))
     if hp is None or not (peg_section.kind == "round" or _half_planes(peg_section) is not None):
         return _width(bore_section) - _width(peg_section)
@@ -543,12 +549,73 @@ def translation_room_mm(peg_section, bore_section) -> float:
     return max(math.dist(p, q) for p in verts for q in verts)
 
 
+def _disc_intersection_diameter(centres: np.ndarray, radius: float, per_arc: int = 64) -> float:
+    """The diameter (mm) of the intersection of the discs of ``radius`` about ``centres`` (n, 2);
+    0 when it is empty. Its boundary is arcs of the circles between the points where two
+    circles cross inside every disc (the vertices); the vertices are exact and each arc is
+    sampled at ``per_arc`` points, so an extreme inside an arc (where the distance is
+    stationary) is found to the square of the spacing over the radius (< 1e-6 mm for bores of a
+    few mm and gaps under a millimetre)."""
+    a = np.asarray(centres, dtype=float)
+    r = float(radius)
+    eps = 1e-9 * max(1.0, r)
+
+    def inside(p):
+        return np.all(np.linalg.norm(p[:, None, :] - a[None, :, :], axis=2) <= r + eps, axis=1)
+
+    verts, on = [], []
+    for i in range(len(a)):
+        for j in range(i + 1, len(a)):
+            d = a[j] - a[i]
+            dd = float(np.hypot(*d))
+            if dd < 1e-12 or dd > 2.0 * r:
+                continue
+            h = math.sqrt(max(r * r - 0.25 * dd * dd, 0.0))
+            m, perp = a[i] + 0.5 * d, np.array([-d[1], d[0]]) / dd
+            for p in (m + h * perp, m - h * perp):
+                if inside(p[None, :])[0]:
+                    verts.append(p)
+                    on.append((i, j))
+    if not verts:
+        # no two circles cross inside every disc: with equal radii the intersection is then one
+        # whole disc (a single centre, or all at one point) or empty
+        return 2.0 * r if float(np.ptp(a, axis=0).max(initial=0.0)) < 1e-12 else 0.0
+    pts = [np.asarray(verts)]
+    for i in range(len(a)):
+        angs = sorted({math.atan2(v[1] - a[i][1], v[0] - a[i][0]) for v, (p, q) in zip(verts, on)
+                       if i in (p, q)})
+        if len(angs) < 2:
+            continue
+        for lo, hi in zip(angs, angs[1:] + [angs[0] + 2.0 * math.pi]):
+            mid = 0.5 * (lo + hi)
+            if not inside((a[i] + r * np.array([math.cos(mid), math.sin(mid)]))[None, :])[0]:
+                continue
+            t = np.linspace(lo, hi, per_arc + 2)[1:-1]
+            pts.append(a[i] + r * np.stack([np.cos(t), np.sin(t)], axis=1))
+    q = np.concatenate(pts)
+    best = 0.0
+    for k in range(0, len(q), 512):          # in blocks: a 64-gon gives ~4000 points
+        diff = q[k:k + 512, None, :] - q[None, :, :]
+        best = max(best, float(np.max(np.einsum("ijk,ijk->ij", diff, diff))))
+    return math.sqrt(best)
+
+
+def _largest_width(section) -> float:
+    """The largest distance between two points of the section (mm): its diameter if round."""
+    if section.kind != "round" and section.outline:
+        v = np.asarray(section.outline, dtype=float)[:, :2]
+        d = v[:, None, :] - v[None, :, :]
+        return float(np.sqrt(np.max(np.einsum("ijk,ijk->ij", d, d))))
+    return float(section.diameter_mm) if section.diameter_mm is not None else 2.0 * float(section.radius_mm)
+
+
 def _tilt_room_deg(pair, z_op_mm: float, slack_mm: float = 0.0) -> float:
     """The tilt the bore leaves an inserted peg whose end is at ``z_op_mm`` (deg): for every peg
     layer inside the bore, atan((translation room + 2 slack) / engaged length) -- the room from
     :func:`translation_room_mm`, ``slack_mm`` the depth a contact may sink on either side; the
-    smallest wins. A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be
-    inserted; a 10.00 square in a 10.10 bore over 15 mm leans 0.54 deg along its diagonal."""
+    smallest wins; the engaged length is shortened by the lift of the end face's far corner (see
+    below). A stepped shaft with 0.5 mm clearance over 10 mm may lean 2.9 deg and still be
+    inserted; a 10.00 square in a 10.10 bore over 15 mm leans 0.545 deg along its diagonal."""
     room = math.inf
     for layer in pair.peg.layers:
         lo, hi = z_op_mm + min(layer.z_start_mm, layer.z_end_mm), z_op_mm + max(layer.z_start_mm, layer.z_end_mm)
@@ -563,7 +630,14 @@ def _tilt_room_deg(pair, z_op_mm: float, slack_mm: float = 0.0) -> float:
                 bore = hl.section
         gap = translation_room_mm(layer.section, bore)
         if gap > 0:
-            room = min(room, math.atan2(gap + 2.0 * slack_mm, engaged))
+            # a peg leaning by phi rests on the bottom with the corner of its end face on the
+            # side it leans to; the wall holds it at the opposite corner, raised w sin(phi) above
+            # it (w the section's width, bounded by its largest): the length that guides it is
+            # shorter by that much (0.08 mm of 12 for a 6.00 square leaning 0.52 deg)
+            phi = math.atan2(gap + 2.0 * slack_mm, engaged)
+            width = _largest_width(layer.section)
+            phi = math.atan2(gap + 2.0 * slack_mm, max(engaged - width * math.sin(phi), 0.5 * engaged))
+            room = min(room, phi)
     return 0.0 if room is math.inf else math.degrees(room)
 
 
