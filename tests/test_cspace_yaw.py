@@ -154,3 +154,59 @@ def test_no_probe_for_round_or_non_convex_sections():
     probes, why = probe_plan(odd, (0.0, 0.0, 0.0), 19.0, "x", (0.0, 0.0))
     assert probes == () and "non-convex" in why
     assert probe_plan(sq, (0.0, 0.3, 0.0), 19.0, "x", (0.1, 0.9))[0]      # the same pair, convex: probes
+
+
+def _outline_section(pts, kind="nonconvex") -> "Section":
+    from arie_cli.features.model import Section
+
+    return Section(kind=kind, vertices=len(pts), circumradius_mm=max(math.hypot(*p) for p in pts),
+                   outline=tuple((float(x), float(y)) for x, y in pts))
+
+
+def test_mirror_lines_and_half_turn_of_outlines_with_and_without_symmetry():
+    """Mirror lines through the centre (deg from X_h, mod 180) and the half turn, by hand: a
+    cross has its two bars and the two diagonals (and they turn with it), a regular triangle
+    its three corner lines and no half turn, an L with equal legs (centred on its box) the
+    diagonal through its corner only, an L with unequal legs and a Z none, the Z a half turn."""
+    from arie_cli.cspace.testing import cross_section
+    from arie_cli.cspace.yaw import half_turn_symmetric, mirror_lines_deg
+
+    cr = cross_section(14.0, 4.0)
+    assert mirror_lines_deg(cr) == pytest.approx((0.0, 45.0, 90.0, 135.0), abs=1e-6)
+    assert half_turn_symmetric(cr)
+    assert mirror_lines_deg(cross_section(14.0, 4.0, phase_deg=20.0)) == pytest.approx((20.0, 65.0, 110.0, 155.0),
+                                                                                        abs=1e-6)
+    tri = polygon_section(3, 5.0)                                        # a corner on +X
+    assert mirror_lines_deg(tri) == pytest.approx((0.0, 60.0, 120.0), abs=1e-6) and not half_turn_symmetric(tri)
+    for sec in (polygon_section(4, 5.0), tri, polygon_section(4, 5.0, phase_deg=10.0)):   # agrees with the x / y test
+        lines = mirror_lines_deg(sec)
+        assert mirror_symmetric(sec, "x") == any(abs(d) < 1e-6 for d in lines)
+        assert mirror_symmetric(sec, "y") == any(abs(d - 90.0) < 1e-6 for d in lines)
+
+    def ell(a, b, t):
+        raw = ((0, 0), (a, 0), (a, t), (t, t), (t, b), (0, b))
+        return _outline_section([(x - a / 2.0, y - b / 2.0) for x, y in raw])
+
+    assert mirror_lines_deg(ell(10.0, 10.0, 4.0)) == pytest.approx((45.0,), abs=1e-6)
+    assert not half_turn_symmetric(ell(10.0, 10.0, 4.0))
+    assert mirror_lines_deg(ell(14.0, 10.0, 4.0)) == () and not half_turn_symmetric(ell(14.0, 10.0, 4.0))
+    zed = _outline_section(((-3, -2), (1, -2), (1, 0), (3, 0), (3, 2), (-1, 2), (-1, 0), (-3, 0)))
+    assert mirror_lines_deg(zed) == () and half_turn_symmetric(zed)
+    moved = _outline_section([(x + 1e-3, y) for x, y in cr.outline])     # off its centre by 1 um: none
+    assert mirror_lines_deg(moved) == (0.0,) and not half_turn_symmetric(moved)
+
+
+def test_a_non_convex_pairs_note_names_its_symmetry_and_says_the_yaw_error_stays():
+    """A cross pair: no probe; the note says whether the tilt plane is one of the pair's mirror
+    lines (a diagonal, h45, is; h10 is not) and that the yaw error is not removed."""
+    from arie_cli.cspace.testing import cross_pair
+    from arie_cli.cspace.yaw import probe_plan
+
+    pair = cross_pair(14.0, 4.0, 0.1)
+    on, why_on = probe_plan(pair, (0.0, 0.0, 1.0), 19.0, "h45", (0.0, 0.0))
+    off, why_off = probe_plan(pair, (0.0, 0.0, 1.0), 19.0, "h10", (0.0, 0.0))
+    assert on == () and off == ()
+    assert "(axis h45, 45.000 deg) is a mirror line" in why_on and "is not a mirror line" in why_off
+    for why in (why_on, why_off):
+        assert "0.000, 45.000, 90.000, 135.000 deg" in why and "maps both onto themselves" in why
+        assert "yaw error is not removed" in why

@@ -13,7 +13,9 @@ through the tilt plane (tilt -theta, the opposite corner) finds the yaw error wi
 cross-tilt term, so the mean of the two is the yaw error alone -- exactly for a pair that is its
 own mirror image through that plane, which is what :func:`probe_plan` requires.
 
-:func:`mirror_symmetric(section, axis)`, :func:`probe_plan(pair, entry, axis, approach_xy)`.
+:func:`mirror_symmetric(section, axis)`, :func:`probe_plan(pair, entry, axis, approach_xy)`;
+:func:`mirror_lines_deg(section)` and :func:`half_turn_symmetric(section)` for any polygon outline
+(a non-convex pair's note names them: the probe is not applied to it).
 Hole frame, mm / deg.
 """
 
@@ -53,12 +55,72 @@ def mirror_symmetric(section: Section, axis: str) -> bool:
     cx, cy = _mirror(tuple(section.center_mm), axis)
     if math.hypot(cx - section.center_mm[0], cy - section.center_mm[1]) > _SYM_TOL_MM:
         return False
-    pts = [tuple(v) for v in section.outline]
+    return _outline_maps_onto_itself([tuple(v) for v in section.outline], lambda v: _mirror(v, axis))
+
+
+def _outline_maps_onto_itself(pts, f) -> bool:
+    """Every vertex of ``pts`` mapped by ``f`` lands on a vertex, to ``_SYM_TOL_MM``."""
     for v in pts:
-        m = _mirror(v, axis)
+        m = f(v)
         if min(math.hypot(m[0] - q[0], m[1] - q[1]) for q in pts) > _SYM_TOL_MM:
             return False
     return True
+
+
+def mirror_lines_deg(section: Section) -> tuple[float, ...]:
+    """The directions (deg from X_h, in [0, 180), rounded to 1e-6) of the lines through the
+    section's centre that it is its own mirror image through, for any polygon outline, convex
+    or not (a round section: ``()``, it has every line). A mirror line of a polygon passes
+    through a vertex or the midpoint of an edge, so those are the candidates; a candidate
+    counts when every vertex reflects onto a vertex to ``_SYM_TOL_MM``."""
+    pts = [tuple(float(c) for c in v) for v in section.outline]
+    if section.kind == "round" or len(pts) < 3:
+        return ()
+    cx, cy = (float(c) for c in section.center_mm)
+    cand = pts + [((a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0) for a, b in zip(pts, pts[1:] + pts[:1])]
+    out: list[float] = []
+    for px, py in cand:
+        if math.hypot(px - cx, py - cy) <= _SYM_TOL_MM:
+            continue
+        a = math.atan2(py - cy, px - cx)
+        c2, s2 = math.cos(2.0 * a), math.sin(2.0 * a)
+
+        def refl(v, c2=c2, s2=s2):
+            x, y = v[0] - cx, v[1] - cy
+            return (cx + c2 * x + s2 * y, cy + s2 * x - c2 * y)
+
+        deg = round(math.degrees(a) % 180.0, 6) % 180.0
+        if all(abs(deg - d) > 1e-3 and abs(abs(deg - d) - 180.0) > 1e-3 for d in out) and \
+                _outline_maps_onto_itself(pts, refl):
+            out.append(deg)
+    return tuple(sorted(out))
+
+
+def half_turn_symmetric(section: Section) -> bool:
+    """The section is its own image under a half turn about its centre, (x, y) -> 2 c - (x, y)
+    (a round section is), to ``_SYM_TOL_MM``."""
+    if section.kind == "round":
+        return True
+    pts = [tuple(float(c) for c in v) for v in section.outline]
+    if not pts:
+        return False
+    cx, cy = (float(c) for c in section.center_mm)
+    return _outline_maps_onto_itself(pts, lambda v: (2.0 * cx - v[0], 2.0 * cy - v[1]))
+
+
+def _symmetry_words(peg: Section, bore: Section, axis: str) -> str:
+    """What the symmetry test says about a non-convex pair and the tilt plane about ``axis``."""
+    from arie_cli.ir import tilt_axis_deg
+
+    a = tilt_axis_deg(axis) % 180.0
+    common = [d for d in mirror_lines_deg(bore)
+              if any(abs(d - e) <= 1e-3 or abs(abs(d - e) - 180.0) <= 1e-3 for e in mirror_lines_deg(peg))]
+    on = any(abs(a - d) <= 1e-3 or abs(abs(a - d) - 180.0) <= 1e-3 for d in common)
+    lines = ", ".join(f"{d:.3f}" for d in common) + " deg" if common else "none"
+    half = half_turn_symmetric(peg) and half_turn_symmetric(bore)
+    return (f"the tilt plane (axis {axis}, {a:.3f} deg) is {'' if on else 'not '}a mirror line of the pair "
+            f"(common mirror lines of peg and bore: {lines}; a half turn about the hole axis "
+            f"{'maps' if half else 'does not map'} both onto themselves)")
 
 
 def probe_bias_deg(yaw_deg, z_mm, uncertainty_deg: float, tilt_deg: float, friction: float,
@@ -110,7 +172,8 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
     if peg.kind != "convex_polygon" or bore.kind != "convex_polygon":
         return (), ("no yaw probe: it is made for a convex polygon pair (a corner into the mouth's corner); "
-                    "the yaw error of this non-convex pair is not removed by it")
+                    f"for this non-convex pair {_symmetry_words(peg, bore, axis)}; the mirrored probes are "
+                    "not applied to a non-convex pair; its yaw error is not removed")
     if not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
         return (), (f"no yaw probe: the peg's or the bore's outline is not its own mirror image through the "
                     f"tilt plane (tilt about {axis}), so the mirrored probe would not cancel the cross-tilt "
@@ -126,4 +189,4 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     return (mirrored, main), reason
 
 
-__all__ = ["Probe", "mirror_symmetric", "probe_plan"]
+__all__ = ["Probe", "half_turn_symmetric", "mirror_lines_deg", "mirror_symmetric", "probe_plan"]
