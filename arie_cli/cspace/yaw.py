@@ -113,8 +113,9 @@ def _symmetry_words(peg: Section, bore: Section, axis: str) -> str:
     from arie_cli.ir import tilt_axis_deg
 
     a = tilt_axis_deg(axis) % 180.0
+    peg_lines = mirror_lines_deg(peg)
     common = [d for d in mirror_lines_deg(bore)
-              if any(abs(d - e) <= 1e-3 or abs(abs(d - e) - 180.0) <= 1e-3 for e in mirror_lines_deg(peg))]
+              if any(abs(d - e) <= 1e-3 or abs(abs(d - e) - 180.0) <= 1e-3 for e in peg_lines)]
     on = any(abs(a - d) <= 1e-3 or abs(abs(a - d) - 180.0) <= 1e-3 for d in common)
     lines = ", ".join(f"{d:.3f}" for d in common) + " deg" if common else "none"
     half = half_turn_symmetric(peg) and half_turn_symmetric(bore)
