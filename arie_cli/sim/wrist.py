@@ -77,6 +77,43 @@ def wpr_of(rot: np.ndarray) -> tuple[float, float, float]:
     return math.degrees(w), math.degrees(p), math.degrees(r)
 
 
+def gantry_jacobian(rz: float, ry: float) -> np.ndarray:
+    """The angular velocity (hole frame) per unit rate of the gantry's angles (rz, ry, rx), as
+    the columns of a 3x3: R = Rz(rz) Ry(ry) Rx(rx) turns about Z_h, then the once-turned Y,
+    then the twice-turned X."""
+    cz, sz, cy, sy = math.cos(rz), math.sin(rz), math.cos(ry), math.sin(ry)
+    return np.array([[0.0, -sz, cz * cy],
+                     [0.0, cz, sz * cy],
+                     [1.0, 0.0, -sy]])
+
+
+def rotation_vector(rot: np.ndarray) -> np.ndarray:
+    """The axis times the angle (rad) of a rotation matrix (angles below 180 deg)."""
+    v = 0.5 * np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
+    s = float(np.linalg.norm(v))                     # sin(angle)
+    c = 0.5 * (float(np.trace(rot)) - 1.0)           # cos(angle)
+    if s < 1e-12:
+        return v
+    return v * (math.atan2(s, c) / s)
+
+
+def grip_torque(held: np.ndarray, angles, rates, kp: float, kd: float, cap: float) -> np.ndarray:
+    """The gantry angles' generalised torques (world units) of a grip that is one isotropic
+    torsional spring (``kp``) and damper (``kd``) about the orientation ``held``: the torque
+    kp e - kd omega in the hole frame (e the rotation vector from the peg's orientation to
+    ``held``, omega its angular velocity), of magnitude at most ``cap`` (the grip slips),
+    mapped to the angles (rz, ry, rx) by the transpose of :func:`gantry_jacobian`."""
+    rz, ry, rx = (float(a) for a in angles)
+    jac = gantry_jacobian(rz, ry)
+    actual = rot_wpr(math.degrees(rx), math.degrees(ry), math.degrees(rz))
+    omega = jac @ np.asarray(rates, dtype=float)
+    tau = kp * rotation_vector(held @ actual.T) - kd * omega
+    n = float(np.linalg.norm(tau))
+    if n > cap:
+        tau *= cap / n
+    return jac.T @ tau
+
+
 @dataclass(frozen=True)
 class WristState:
     """One sample: O_p (mm), peg orientation (W, P, R deg), tilt of the axis from Z_h (deg),
@@ -261,18 +298,28 @@ class Wrist:
         s = self.scene.settings
         inertia = self.scene.wrist_inertia_kg_mm2
         dt = s.time_step_s
+        cap = self.torque_cap * TORQUE_SCALE_NMM
         if s.grip_stiffness_nmm_rad is None:
+            # the stiff robot: a deadbeat servo on each of the gantry's angles
             kp, kd = servo_gains(inertia, dt)
+            held = wpr_of(self.held_rotation()) if self.twist_free else self.target_wpr
+            for j, q in zip((3, 4, 5), self.joint_angles(held)):
+                tau = kp * (q - js[j][0]) - kd * js[j][1]
+                self._motor(j, ("free",))
+                joints.append(j)
+                torques.append(max(-cap, min(cap, tau)))
         else:
+            # the grip: one torsional spring about the held orientation, the same in every
+            # direction (a spring on each gantry angle is not: away from the x-only tilt its
+            # stiffness matrix (J J^T)^-1 couples a swing into the free twist)
             kp = s.grip_stiffness_nmm_rad * TORQUE_SCALE_NMM
             kd = 2.0 * math.sqrt(kp * inertia)
-        cap = self.torque_cap * TORQUE_SCALE_NMM
-        held = wpr_of(self.held_rotation()) if self.twist_free else self.target_wpr
-        for j, q in zip((3, 4, 5), self.joint_angles(held)):
-            tau = kp * (q - js[j][0]) - kd * js[j][1]
-            self._motor(j, ("free",))
-            joints.append(j)
-            torques.append(max(-cap, min(cap, tau)))
+            tau = grip_torque(self.held_rotation(), (js[3][0], js[4][0], js[5][0]),
+                              (js[3][1], js[4][1], js[5][1]), kp, kd, cap)
+            for j, t in zip((3, 4, 5), tau):
+                self._motor(j, ("free",))
+                joints.append(j)
+                torques.append(t)
         p.setJointMotorControlArray(b, joints, p.TORQUE_CONTROL, forces=torques, physicsClientId=cid)
 
     def state(self) -> WristState:
