@@ -71,6 +71,30 @@ def pieces_obj_text(pieces: list[np.ndarray]) -> str:
     return "\n".join(lines) + "\n"
 
 
+_SHRUNK_OBJ: dict[str, str] = {}
+
+
+def shrunk_pieces_obj_text(pieces: list[np.ndarray], margin_mm: float) -> str:
+    """:func:`pieces_obj_text` of the pieces shrunk by ``margin_mm``, remembered per process for
+    the same pieces and margin (a Monte Carlo worker builds one scene per trial of one hole:
+    shrinking the crankshaft bearing's 92 pieces and writing their text was 0.06 s of each
+    trial's 0.08 s of scene building). The key is the pieces' exact bytes: the text is the
+    one computed from them."""
+    import hashlib
+
+    h = hashlib.sha1(repr(float(margin_mm)).encode())
+    for pc in pieces:
+        a = np.ascontiguousarray(pc, dtype=float)
+        h.update(repr(a.shape).encode())
+        h.update(a.tobytes())
+    key = h.hexdigest()
+    if key not in _SHRUNK_OBJ:
+        if len(_SHRUNK_OBJ) >= 4:
+            _SHRUNK_OBJ.clear()
+        _SHRUNK_OBJ[key] = pieces_obj_text([shrink_convex(pc, margin_mm) for pc in pieces])
+    return _SHRUNK_OBJ[key]
+
+
 @dataclass(frozen=True)
 class PegGeometry:
     """What the scene needs of the peg (peg frame, mm): cylinders and convex pieces."""
@@ -270,11 +294,10 @@ class Scene:
             # pegs with friction far above mu N (measured); kept selectable for comparison only.
             p.setPhysicsEngineParameter(constraintSolverType=p.CONSTRAINT_SOLVER_LCP_DANTZIG,
                                         globalCFM=s.global_cfm, physicsClientId=cid)
-        shrunk = [shrink_convex(pc, s.collision_margin_mm) for pc in hole_piece_list]
         with tempfile.TemporaryDirectory(prefix="arie-sim-") as tmp:
             tmpd = Path(tmp)
             obj = tmpd / "hole.obj"
-            obj.write_text(pieces_obj_text(shrunk))
+            obj.write_text(shrunk_pieces_obj_text(hole_piece_list, s.collision_margin_mm))
             shape = p.createCollisionShape(p.GEOM_MESH, fileName=str(obj), meshScale=[1, 1, 1],
                                            physicsClientId=cid)
             if shape < 0:
