@@ -38,6 +38,7 @@ VERDICTS = ("inserted", "jammed", "slipped_off", "timeout", "invalid")
 FREE_GAP_MM = 0.3          # free-space motion is integrated from this distance to the part on
 CONTACT_FORCE_N = 0.05     # a contact force above this counts as contact
 DEPTH_CHECK_SPEED_FALLBACK_MM_S = 2.0
+CARRY_PROJECTION_PASSES = 20   # bound on the passes of _carry_along_contacts
 
 
 @dataclass(frozen=True)
@@ -382,25 +383,34 @@ class Executor:
 
     def _carry_along_contacts(self, dx: float, dy: float) -> tuple[float, float]:
         """The carried displacement (mm, hole frame x and y) without its components into the
-        contacts the peg is in: the nearest displacement to (dx, dy) that pushes into none of
-        them (:func:`cone_projection` onto {d : d . n >= 0} over the contact normals' xy parts).
+        contacts the peg is in: for each contact normal (its xy part) that the move would push
+        the peg into, that component is removed, repeated until no contact is pushed into
+        (cyclic projections onto the half-planes: 0 satisfies all, so they converge, but in a
+        wedge they zigzag toward it slowly and the bound of CARRY_PROJECTION_PASSES passes is
+        usually what ends them -- 1821 of 4355 turn steps of crankshaft trial 2 -- leaving a
+        push-in that is a small part of the step's displacement).
         Moving the carriage rigidly into a wall is what the solver then pushed out again with a
         velocity: 4-5 um transients at 1 ms, and at 2 ms a period-2 chatter between the walls
         (17-27 um against the 25 um invalid limit). Along the surfaces the carriage is still
         moved rigidly, through friction and the grip's compliance, as before: a velocity carry
-        instead let the input shaft's shoulder pin the peg on the top face (trials 0-3 jammed).
-
-        (This was cyclic projections onto the half-planes, bounded at 20 passes: in a wedge
-        they zigzag toward the same limit slowly, the bound ended 2351 of 4364 calls of
-        crankshaft ARIE trial 0 (seed 2017), and the passes were 0.7 s of its 3.7 s of CPU.
-        The closed form differs from them by the residual the bound left: at most 5 % of the
-        step's displacement, 0.35 um, in that trial.)"""
-        normals = []                       # (nx, ny) of the contact normals, on the hole toward the peg
+        instead let the input shaft's shoulder pin the peg on the top face (trials 0-3 jammed)."""
+        normals = []                       # (nx, ny, nx^2 + ny^2) of the contact normals
         for c in self.p.getContactPoints(self.scene.wrist, self.scene.hole, physicsClientId=self.scene.cid):
-            nx, ny = c[7][0], c[7][1]
-            if nx * nx + ny * ny > 1e-12:
-                normals.append((nx, ny))
-        return cone_projection(dx, dy, normals)
+            nx, ny = c[7][0], c[7][1]          # on the hole, pointing toward the peg
+            nn = nx * nx + ny * ny
+            if nn > 1e-12:
+                normals.append((nx, ny, nn))
+        for _ in range(CARRY_PROJECTION_PASSES):
+            pushed = False
+            for nx, ny, nn in normals:
+                into = dx * nx + dy * ny
+                if into < -1e-12:
+                    dx -= into * nx / nn
+                    dy -= into * ny / nn
+                    pushed = True
+            if not pushed:
+                break
+        return dx, dy
 
     def _push_speed(self) -> float:
         pushes = self.strategy.steps_of(ir.Push)
@@ -442,34 +452,6 @@ class Executor:
         where = "" if cur is None else f"{cur.kind} (stage {cur.stage})"
         return TrialResult(verdict, self.t, tti, self.max_force, max(self.max_pen, st.penetration_mm),
                            st.op_mm, st.tilt_deg, self.error, message, self.series, where)
-
-
-def cone_projection(dx: float, dy: float, normals, push_tol: float = 1e-12) -> tuple[float, float]:
-    """The nearest point to the 2-D vector (dx, dy) of the cone {d : d . n >= 0 for every n in
-    ``normals``} (each n an (nx, ny), any length): (dx, dy) itself when it pushes into none by
-    more than ``push_tol`` (d . n >= -push_tol); else on an edge of the cone, or 0.
-
-    The cone of the normals at angles a_i is the set of directions within 90 deg of every a_i:
-    empty but for 0 unless the a_i fit in a half-circle, i.e. unless the largest gap between
-    consecutive sorted angles is at least 180 deg; then the normals lie on the arc from the
-    gap's end round to its start, and the cone's edges are 90 deg outside that arc's ends, and the projection is the larger positive component along an edge (0 if none). Two
-    gaps of 180 deg (opposite normals only) make the cone a line: both gaps' edges are tried."""
-    if all(dx * nx + dy * ny >= -push_tol for nx, ny in normals):
-        return dx, dy
-    angles = sorted(math.atan2(ny, nx) for nx, ny in normals)
-    half = 0.5 * math.pi
-    gaps = [(angles[0] + 2.0 * math.pi - angles[-1], angles[-1], angles[0])]
-    gaps += [(b - a, a, b) for a, b in zip(angles, angles[1:])]
-    best, bx, by = 0.0, 0.0, 0.0
-    for gap, start, end in gaps:
-        if gap < math.pi - 1e-12:
-            continue
-        for edge in (start - half, end + half):       # 90 deg back from the gap's ends
-            tx, ty = math.cos(edge), math.sin(edge)
-            along = dx * tx + dy * ty
-            if along > best:
-                best, bx, by = along, along * tx, along * ty
-    return bx, by
 
 
 def nominal_duration_s(strategy: ir.Strategy) -> float:
