@@ -127,6 +127,7 @@ class Executor:
         self.t = 0.0
         self.n_steps = 0
         self.t_contact_phase: float | None = None
+        self.sampled = None          # the state step() sampled after the last time step, if it did
         self.max_force = 0.0
         self.max_pen = 0.0
         self.series = Series() if record else None
@@ -155,8 +156,7 @@ class Executor:
         self.p.stepSimulation(physicsClientId=self.scene.cid)
         self.n_steps += 1
         self.t += self.settings.time_step_s
-        if self.n_steps % self.settings.record_every == 0:
-            self.sample()
+        self.sampled = self.sample() if self.n_steps % self.settings.record_every == 0 else None
         if self.t > self.max_time_s:
             raise _Stop("timeout", f"still moving after {self.max_time_s:.1f} s")
 
@@ -176,6 +176,11 @@ class Executor:
             s.push_speed_mm_s.append(-st.vz_mm_s)
             s.penetration_mm.append(st.penetration_mm)
         return st
+
+    def state_now(self):
+        """The wrist's state after the last time step: the sample step() took then, if it took
+        one (the same reading: nothing moves between), else a fresh one."""
+        return self.sampled if self.sampled is not None else self.wrist.state()
 
     def clearance_to_part(self, limit_mm: float = 100.0) -> float:
         pts = self.p.getClosestPoints(self.scene.wrist, self.scene.hole, limit_mm,
@@ -277,7 +282,7 @@ class Executor:
             self.step()
             if self.n_steps % 5:
                 continue
-            st = self.wrist.state()
+            st = self.state_now()
             touched = touched or st.force_mag_n > CONTACT_FORCE_N
             if self.wrist.z_ref <= z_limit_grip:      # commanded travel done
                 if step.stop_condition == "contact" and not touched:
@@ -425,14 +430,14 @@ class Executor:
         z_goal = step.expected.z_mm
         tol_mm = min(step.tolerance_mm, self.settings.depth_tol_mm) if step.tolerance_mm > 0 \
             else self.settings.depth_tol_mm
+        upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal,
+                                                                          tol.SIM_PENETRATION_TOL_MM))
         self.stall_ref = None
         while True:
             self.step()
             if self.n_steps % 5:
                 continue
-            st = self.wrist.state()
-            upright = max(self.settings.upright_tol_deg, _tilt_room_deg(self.strategy.pair, z_goal,
-                                                                              tol.SIM_PENETRATION_TOL_MM))
+            st = self.state_now()
             if st.op_mm[2] <= z_goal + tol_mm:
                 if st.tilt_deg <= upright:
                     raise _Stop("inserted")
