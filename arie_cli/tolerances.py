@@ -69,8 +69,18 @@ DEFAULT_FORCE_CAP_N = 20.0
 # penetration of crankshaft ARIE trials 0-7 (seed 2017, every step sampled): 2.9-10.7 um
 # against the 25 um invalid limit, and 18.3 um once (trial 6: the peg sliding into the valley
 # at ~15 mm/s travels that far in one step before the contact is found).
+# A longer step fails the closed-form checks (issue 12, measured): the rigid 0.5 deg wedge of
+# tests/test_sim_validation.py then holds 0.49892 deg at 2.5 ms and 0.49862 deg at 3 ms
+# against 0.5 +- 0.001 (the deadbeat servo's stiffness goes as 1 / dt^2); 3 ms also tripled the
+# crankshaft ARIE trials' peak penetration (3.9 -> 12.5 um, trial 0).
 SIM_TIME_STEP_S = 2e-3
-SIM_SOLVER_ITERATIONS = 50           # 200 for final figures
+# 200 for final figures. Fewer buy little (issue 12, crankshaft ARIE trials 0-2, seed 2017):
+# stepSimulation is mostly collision detection (0.18-0.29 ms a step in the bore without any
+# contact, 0.5-0.65 ms with ~35 contact points); 30 iterations cut the trials' step CPU by
+# 12 % and raised their peak penetration from 3.8-4.0 um to 5.9-11.2 um; 5 iterations cut 24 %,
+# trial 0 sank 24.9 um and trial 3 went invalid (25 um). Bullet's solverResidualThreshold
+# (an early end of the iterations) saved nothing measurable until it changed the results (1.0).
+SIM_SOLVER_ITERATIONS = 50
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)
 # Bullet's contact breaking threshold (setPhysicsEngineParameter). Bullet multiplies it by each
