@@ -8,6 +8,8 @@
    seen (11.94 mm peg, 12.00 mm through bore 15 mm deep, no chamfer), 20 trials per strategy at
    the default uncertainty, ``--workers 2`` (targets: ARIE >= 19/20, intuitive at least 4 fewer,
    both strategies within 10 minutes).
+
+``--profile``: instead, cProfile one crankshaft trial and print its top entries.
 """
 
 from __future__ import annotations
@@ -55,6 +57,37 @@ def one_crankshaft_trial(runs: int = 2) -> None:
     print(f"load average after: {_load()}", flush=True)
 
 
+def profile_crankshaft_trial(index: int = 0, top: int = 15) -> None:
+    """cProfile of one crankshaft ARIE trial (seed 2017, trial ``index``): the entries with the
+    most own time, and how much of the trial's CPU went into pybullet.stepSimulation (issue 12:
+    "profile first"; in its measurements collision detection and the solver inside the step
+    were about 75 % of a trial, the carry along contacts' projections about 18 %)."""
+    import cProfile
+    import pstats
+
+    from arie_cli.pipeline import load_pair
+    from arie_cli.sim.executor import _cached_hole_pieces, run_trial
+    from arie_cli.sim.montecarlo import draw_error
+    from arie_cli.sim.settings import SimSettings
+    from arie_cli.synthesis import strategy_for
+
+    pair = load_pair(ROOT / "parts/crankshaft/peg.step", ROOT / "parts/crankshaft/hole.step")
+    strategy = strategy_for(pair)
+    settings = SimSettings(friction=strategy.analysis.friction)
+    _cached_hole_pieces(pair.hole, pair.clearance_mm, settings.segments)   # once per process, not per trial
+    prof = cProfile.Profile()
+    c0 = time.process_time()
+    prof.enable()
+    r = run_trial(strategy, settings, draw_error(2017, index, 1.5, 0.5))
+    prof.disable()
+    cpu = time.process_time() - c0
+    stats = pstats.Stats(prof)
+    step = sum(v[2] for k, v in stats.stats.items() if k[2] == "<built-in method pybullet.stepSimulation>")
+    print(f"crankshaft trial {index}: {r.verdict}, simulated {r.time_s:.2f} s, CPU {cpu:.2f} s under the "
+          f"profiler, of it stepSimulation {step:.2f} s", flush=True)
+    stats.sort_stats("tottime").print_stats(top)
+
+
 def acceptance(trials: int, workers: int) -> None:
     from arie_cli.cspace.testing import round_pair
     from arie_cli.sim.baseline import intuitive_strategy
@@ -82,7 +115,11 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=20)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--skip-acceptance", action="store_true")
+    ap.add_argument("--profile", action="store_true", help="only profile one crankshaft trial")
     a = ap.parse_args()
+    if a.profile:
+        profile_crankshaft_trial()
+        return
     one_crankshaft_trial()
     if not a.skip_acceptance:
         acceptance(a.trials, a.workers)
