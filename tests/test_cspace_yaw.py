@@ -151,8 +151,11 @@ def test_no_probe_for_round_or_non_convex_sections():
     sq = polygon_pair(4, 6.0, 6.07)
     odd = replace(sq, peg=replace(sq.peg, layers=(replace(sq.peg.layers[0], section=replace(
         sq.peg.layers[0].section, kind="nonconvex")),)))
-    probes, why = probe_plan(odd, (0.0, 0.0, 0.0), 19.0, "x", (0.0, 0.0))
-    assert probes == () and "non-convex" in why
+    # a section called non-convex gets the probes when the tilt plane is a mirror line of both
+    # outlines (the square's x axis is), not otherwise (h10 is not one of the square's)
+    assert len(probe_plan(odd, (0.0, 0.3, 0.0), 19.0, "x", (0.1, 0.9))[0]) == 2
+    probes, why = probe_plan(odd, (0.0, 0.3, 0.0), 19.0, "h10", (0.1, 0.9))
+    assert probes == () and "non-convex" in why and "is not a mirror line" in why
     assert probe_plan(sq, (0.0, 0.3, 0.0), 19.0, "x", (0.1, 0.9))[0]      # the same pair, convex: probes
 
 
@@ -196,17 +199,50 @@ def test_mirror_lines_and_half_turn_of_outlines_with_and_without_symmetry():
     assert mirror_lines_deg(moved) == (0.0,) and not half_turn_symmetric(moved)
 
 
-def test_a_non_convex_pairs_note_names_its_symmetry_and_says_the_yaw_error_stays():
-    """A cross pair: no probe; the note says whether the tilt plane is one of the pair's mirror
-    lines (a diagonal, h45, is; h10 is not) and that the yaw error is not removed."""
+def test_a_non_convex_pair_gets_the_mirrored_probes_only_about_a_mirror_line():
+    """A cross pair: about a diagonal (h45, a mirror line of both outlines) the two probes are
+    each other's mirror image through the tilt plane (aim and stable point reflected about the
+    45 deg line, tilts opposite); about h10 (not a mirror line) none, and the note says so and
+    that the yaw error is not removed. The same cross turned by 16.2129 deg has its mirror line
+    at an "h" axis named to 1e-3 deg (h16.213): it counts (within half the last digit)."""
     from arie_cli.cspace.testing import cross_pair
-    from arie_cli.cspace.yaw import probe_plan
+    from arie_cli.cspace.yaw import mirror_symmetric, probe_plan
 
     pair = cross_pair(14.0, 4.0, 0.1)
-    on, why_on = probe_plan(pair, (0.0, 0.0, 1.0), 19.0, "h45", (0.0, 0.0))
-    off, why_off = probe_plan(pair, (0.0, 0.0, 1.0), 19.0, "h10", (0.0, 0.0))
-    assert on == () and off == ()
+    on, why_on = probe_plan(pair, (0.3, 0.1, 1.0), 19.0, "h45", (0.5, -0.2))
+    off, why_off = probe_plan(pair, (0.3, 0.1, 1.0), 19.0, "h10", (0.5, -0.2))
+    assert len(on) == 2 and off == ()
+    mirrored, main = on
+    assert (main.tilt_deg, mirrored.tilt_deg) == (19.0, -19.0)
+    assert main.approach_xy_mm == (0.5, -0.2) and main.stable_mm == (0.3, 0.1, 1.0)
+    assert mirrored.approach_xy_mm == pytest.approx((-0.2, 0.5), abs=1e-12)     # reflected about y = x
+    assert mirrored.stable_mm == pytest.approx((0.1, 0.3, 1.0), abs=1e-12)
     assert "(axis h45, 45.000 deg) is a mirror line" in why_on and "is not a mirror line" in why_off
     for why in (why_on, why_off):
         assert "0.000, 45.000, 90.000, 135.000 deg" in why and "maps both onto themselves" in why
-        assert "yaw error is not removed" in why
+    assert "yaw error is not removed" in why_off
+    turned = cross_pair(14.0, 4.0, 0.1, phase_deg=16.2129)
+    assert mirror_symmetric(turned.peg.layers[0].section, "h16.213")
+    assert not mirror_symmetric(turned.peg.layers[0].section, "h16.215")
+
+
+def test_a_cross_pairs_depth_against_yaw_follows_its_own_basin_and_is_its_mirror_image():
+    """The (theta_z, z) curve of a non-convex pair is the depth the peg descends to from the
+    stage's stable point at each yaw (the turn happens there). About a mirror line of the pair the
+    geometry is its own mirror image, so z(+yaw) = z(-yaw) (to 2e-5 mm: the descent stops
+    within its xy tolerance on a slope) and the V is strict. The lowest z* in a window around the hole (the convex
+    pairs' rule) jumped to another arm's basin and read the library cross one-sided (0.25 /
+    2.05 mm/rad)."""
+    from arie_cli.cspace import analyze_region
+    from arie_cli.cspace.testing import cross_pair
+    from arie_cli.cspace.yaw import mirror_symmetric
+
+    pair = cross_pair(14.0, 4.0, 0.1, phase_deg=16.2129)
+    res = analyze_region(pair)
+    assert mirror_symmetric(pair.peg.layers[0].section, res.tilt_axis), res.tilt_axis
+    curve = dict(zip((round(y, 9) for y in res.yaw_curve.yaw_deg), res.yaw_curve.z_mm))
+    pairs = [(y, curve[round(-y, 9)]) for y in curve if y > 0 and round(-y, 9) in curve and abs(y) <= 5.0]
+    assert len(pairs) >= 4
+    for y, z_minus in pairs:
+        assert curve[round(y, 9)] == pytest.approx(z_minus, abs=2e-5), y
+        assert curve[round(y, 9)] > curve[0.0] + 1e-4, y

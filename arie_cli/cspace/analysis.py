@@ -588,13 +588,28 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     period = 360.0 / n if n >= 3 else 360.0
     yaws = np.linspace(-period / 2, period / 2, CSPACE_YAW_SAMPLES)
     depth: dict[float, tuple[float, bool, np.ndarray | None, Scene]] = {}   # yaw -> (z, fine, O_p xy, scene)
+    # A non-convex pair (capture "basin"): the peg turns where the stage's push left it, so the
+    # depth at each yaw is where it descends to from the stage's stable point. The lowest z*
+    # near the hole (the convex pairs' rule) jumps between basins there -- an arm tip in
+    # another slot: the library cross read a one-sided V (0.25 / 2.05 mm/rad) where following
+    # its own basin gives 2.05 mm/rad on both sides, its mirror image.
+    start = None
+    if capture == "basin":
+        t0 = _region_test(tests, scene, friction, 0, capture=capture)
+        if t0.stable_point_mm is not None:
+            start = np.array(t0.stable_point_mm[:2], dtype=float)
 
     def at(y: float, fine: bool = False) -> float:
         got = depth.get(y)
         if got is None:
             clock.check("the (theta_z, z) subspace")
             sc = scene.with_orientation(Orientation(o.tilt_axis, o.tilt_deg, y))
-            q, z = _stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), _YAW_XTOL_MM)
+            if start is None:
+                q, z = _stable_z(sc, -np.array(sc.peg.lowest_point()[:2]), _YAW_XTOL_MM)
+            else:
+                q, z, _, _ = descend(sc, start, 0.0, xtol=_YAW_XTOL_MM)
+                if not math.isfinite(z):
+                    q, z = None, -math.inf
             got = depth[y] = (z, False, q, sc)
         if fine and not got[1]:
             # the bracket's search goes on from where it stopped (rho < _YAW_XTOL_MM there)

@@ -124,7 +124,12 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         notes.append(f"yaw: {yaw_entry.reason}")
     aim = approach_xy(first, result.uncertainty_mm)
     probes, probe_why = (), ""
-    if polygon and result.yaw_curve is not None:
+    if polygon and result.yaw_curve is not None and yaw_entry is not None and not yaw_entry.exists:
+        # the probe turns the peg down the (theta_z, z) V only from the yaws that descend to its
+        # minimum: Remark 5's 2-D ARIE must cover the yaw uncertainty (unseen cross_b, whose range
+        # is +-1.25 deg: 11/20 with the probes, 15/20 without)
+        probe_why = f"no yaw probe: {yaw_entry.reason}; the yaw error is not removed"
+    elif polygon and result.yaw_curve is not None:
         # the pair must be its own mirror image through the tilt plane first, then the V must turn
         probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim)
         if probes:

@@ -15,7 +15,7 @@ own mirror image through that plane, which is what :func:`probe_plan` requires.
 
 :func:`mirror_symmetric(section, axis)`, :func:`probe_plan(pair, entry, axis, approach_xy)`;
 :func:`mirror_lines_deg(section)` and :func:`half_turn_symmetric(section)` for any polygon outline
-(a non-convex pair's note names them: the probe is not applied to it).
+(a non-convex pair gets the probes when its tilt plane is a mirror line of both outlines).
 Hole frame, mm / deg.
 """
 
@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from arie_cli.features.model import PairFeatures, Section
 
 _SYM_TOL_MM = 1e-6      # outline vertices are exact to ~1e-9 mm (features); a mirror image within this is one
+_AXIS_TOL_DEG = 5e-4    # half the last digit of an "h<deg>" tilt axis name (ir.tilt_axis_name: 1e-3 deg)
 
 
 @dataclass(frozen=True)
@@ -41,21 +42,36 @@ class Probe:
 
 
 def _mirror(p, axis: str):
-    """Reflection through the tilt plane: tilt about X_h -> y flips; about Y_h -> x flips."""
-    return (p[0], -p[1]) + tuple(p[2:]) if axis == "x" else (-p[0], p[1]) + tuple(p[2:])
+    """Reflection through the tilt plane (the vertical plane through the tilt axis, which maps a
+    tilt of +theta about it to -theta): about X_h y flips, about Y_h x flips, about "h<a>" the
+    reflection about the line at a deg."""
+    from arie_cli.ir import tilt_axis_deg
+
+    if axis == "x":
+        return (p[0], -p[1]) + tuple(p[2:])
+    if axis == "y":
+        return (-p[0], p[1]) + tuple(p[2:])
+    a = math.radians(tilt_axis_deg(axis))
+    c2, s2 = math.cos(2.0 * a), math.sin(2.0 * a)
+    return (c2 * p[0] + s2 * p[1], s2 * p[0] - c2 * p[1]) + tuple(p[2:])
 
 
 def mirror_symmetric(section: Section, axis: str) -> bool:
     """The section is its own mirror image through the reflection that maps a tilt of +theta
-    about ``axis`` to -theta (about X_h: y -> -y; about Y_h: x -> -x), to ``_SYM_TOL_MM``."""
+    about ``axis`` to -theta (about X_h: y -> -y; about Y_h: x -> -x; about "h<a>": the line at
+    a deg through the hole axis): its centre lies on that line (to ``_SYM_TOL_MM``) and the line
+    is one of :func:`mirror_lines_deg` to ``_AXIS_TOL_DEG`` (an "h" axis is named to 1e-3 deg);
+    any polygon outline, convex or not."""
+    from arie_cli.ir import tilt_axis_deg
+
+    c = tuple(float(v) for v in section.center_mm)
+    m = _mirror(c, axis)
+    if math.hypot(m[0] - c[0], m[1] - c[1]) > _SYM_TOL_MM:
+        return False
     if section.kind == "round":
-        return tuple(section.center_mm) == _mirror(tuple(section.center_mm), axis)
-    if section.kind != "convex_polygon" or not section.outline:
-        return False
-    cx, cy = _mirror(tuple(section.center_mm), axis)
-    if math.hypot(cx - section.center_mm[0], cy - section.center_mm[1]) > _SYM_TOL_MM:
-        return False
-    return _outline_maps_onto_itself([tuple(v) for v in section.outline], lambda v: _mirror(v, axis))
+        return True
+    a = tilt_axis_deg(axis) % 180.0
+    return any(min(abs(a - d), 180.0 - abs(a - d)) <= _AXIS_TOL_DEG for d in mirror_lines_deg(section))
 
 
 def _outline_maps_onto_itself(pts, f) -> bool:
@@ -171,10 +187,10 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     peg, bore = pair.peg.layers[0].section, (pair.hole.layers[0].section if pair.hole.layers else pair.hole.section)
     if peg.kind == "round" or bore.kind == "round":
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
-    if peg.kind != "convex_polygon" or bore.kind != "convex_polygon":
-        return (), ("no yaw probe: it is made for a convex polygon pair (a corner into the mouth's corner); "
-                    f"for this non-convex pair {_symmetry_words(peg, bore, axis)}; the mirrored probes are "
-                    "not applied to a non-convex pair; its yaw error is not removed")
+    convex = peg.kind == "convex_polygon" and bore.kind == "convex_polygon"
+    if not convex and not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
+        return (), (f"no yaw probe: for this non-convex pair {_symmetry_words(peg, bore, axis)}, so the "
+                    "mirrored probe would not cancel the cross-tilt term; its yaw error is not removed")
     if not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
         return (), (f"no yaw probe: the peg's or the bore's outline is not its own mirror image through the "
                     f"tilt plane (tilt about {axis}), so the mirrored probe would not cancel the cross-tilt "
@@ -183,7 +199,9 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     a = tuple(float(v) for v in approach_xy_mm)
     main = Probe(float(tilt_deg), (a[0], a[1]), s, float(bias_deg))
     mirrored = Probe(-float(tilt_deg), _mirror(a, axis), _mirror(s, axis), -float(bias_deg) + 0.0)
-    reason = (f"yaw probe: the corner pushed into the mouth's corner at +-{abs(tilt_deg):.2f} deg about {axis} "
+    what = ("the corner pushed into the mouth's corner" if convex else
+            f"the part that enters first pushed into the mouth (non-convex: {_symmetry_words(peg, bore, axis)})")
+    reason = (f"yaw probe: {what} at +-{abs(tilt_deg):.2f} deg about {axis} "
               "with the turn about the peg axis free; the mean of the two turns is the yaw error (the "
               "cross-tilt term, about dp / tan(theta), changes sign with the mirror)")
     # the mirrored probe first: the second ends above the stage's own push, which follows

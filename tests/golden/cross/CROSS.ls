@@ -7,7 +7,7 @@ CREATE		= DATE 26-01-01  TIME 00:00:00;
 MODIFIED	= DATE 26-01-01  TIME 00:00:00;
 FILE_NAME	= ;
 VERSION		= 0;
-LINE_COUNT	= 51;
+LINE_COUNT	= 92;
 MEMORY_SIZE	= 0;
 PROTECT		= READ_WRITE;
 TCD:  STACK_SIZE	= 0,
@@ -29,47 +29,88 @@ CONTROL_CODE	= 00000000 00000000;
    8:L P[2] 10mm/sec FINE ;
    9:  !slow down 5 mm above ;
   10:L P[3] 100mm/sec FINE ;
-  11:  !soft float on ;
-  12:  !float x,y,z cap 20 N ;
-  13:  SOFTFLOAT[1] ;
-  14:  !stage 1: push to stable point ;
-  15:L P[4] 2mm/sec FINE ;
-  16:  !yaw align +-1.5 deg ;
-  17:L P[5] 2mm/sec FINE ;
-  18:L P[6] 2mm/sec FINE ;
-  19:L P[4] 2mm/sec FINE ;
-  20:  !stage 1: rotate back to 0.0 ;
-  21:L P[7] 2mm/sec FINE ;
-  22:L P[8] 2mm/sec FINE ;
-  23:L P[9] 2mm/sec FINE ;
-  24:L P[10] 2mm/sec FINE ;
-  25:L P[11] 2mm/sec FINE ;
-  26:L P[12] 2mm/sec FINE ;
-  27:L P[13] 2mm/sec FINE ;
-  28:L P[14] 2mm/sec FINE ;
-  29:L P[15] 2mm/sec FINE ;
-  30:L P[16] 2mm/sec FINE ;
-  31:  !depth check 15.0 mm ;
-  32:  FOLLOW UP ;
-  33:  PR[90]=LPOS ;
-  34:  R[151]=PR[90,3]+15.000 ;
-  35:  R[151]=(ABS[R[151]]) ;
-  36:  IF R[151]>0.500,JMP LBL[90] ;
-  37:  !soft float off ;
-  38:  SOFTFLOAT END ;
-  39:  R[150]=1 ;
-  40:  END ;
-  41:  LBL[90:ARIE FAILED] ;
-  42:  !error: stop condition failed ;
-  43:  FOLLOW UP ;
-  44:  SOFTFLOAT END ;
-  45:  PR[90]=LPOS ;
-  46:  PR[90,3]=PR[90,3]+30.000 ;
-  47:L PR[90] 10mm/sec FINE ;
-  48:L P[1] 20mm/sec FINE ;
-  49:  R[150]=2 ;
-  50:  MESSAGE[ARIE INSERT FAILED] ;
-  51:  ABORT ;
+  11:  !yaw probe at +-19.2 deg ;
+  12:  !probe 1: corner into corner ;
+  13:L P[4] 10mm/sec FINE ;
+  14:  PR[91]=JPOS ;
+  15:  SOFTFLOAT[2] ;
+  16:L P[5] 2mm/sec FINE ;
+  17:  WAIT 4.00(sec) ;
+  18:  FOLLOW UP ;
+  19:  PR[90]=JPOS ;
+  20:  R[153]=PR[91,6]-PR[90,6] ;
+  21:  IF (R[153]>180) THEN ;
+  22:  R[153]=R[153]-360 ;
+  23:  ENDIF ;
+  24:  R[153]=R[153]+360 ;
+  25:  IF (R[153]>180) THEN ;
+  26:  R[153]=R[153]-360 ;
+  27:  ENDIF ;
+  28:  SOFTFLOAT END ;
+  29:L P[4] 10mm/sec FINE ;
+  30:  !probe 2: corner into corner ;
+  31:L P[3] 10mm/sec FINE ;
+  32:  PR[91]=JPOS ;
+  33:  SOFTFLOAT[2] ;
+  34:L P[6] 2mm/sec FINE ;
+  35:  WAIT 4.00(sec) ;
+  36:  FOLLOW UP ;
+  37:  PR[90]=JPOS ;
+  38:  R[154]=PR[91,6]-PR[90,6] ;
+  39:  IF (R[154]>180) THEN ;
+  40:  R[154]=R[154]-360 ;
+  41:  ENDIF ;
+  42:  R[154]=R[154]+360 ;
+  43:  IF (R[154]>180) THEN ;
+  44:  R[154]=R[154]-360 ;
+  45:  ENDIF ;
+  46:  SOFTFLOAT END ;
+  47:L P[3] 10mm/sec FINE ;
+  48:  R[152]=R[153] ;
+  49:  R[152]=R[152]+R[154] ;
+  50:  R[152]=R[152]/2 ;
+  51:  PR[92]=LPOS ;
+  52:  PR[92]=PR[92]-PR[92] ;
+  53:  PR[92,6]=R[152] ;
+  54:  !back above the push, yaw kept ;
+  55:L P[3] 10mm/sec FINE Tool_Offset,PR[92] ;
+  56:  !soft float on ;
+  57:  !float x,y,z cap 20 N ;
+  58:  SOFTFLOAT[1] ;
+  59:  !stage 1: push to stable point ;
+  60:L P[6] 2mm/sec FINE Tool_Offset,PR[92] ;
+  61:  !stage 1: rotate back to 0.0 ;
+  62:L P[7] 2mm/sec FINE Tool_Offset,PR[92] ;
+  63:L P[8] 2mm/sec FINE Tool_Offset,PR[92] ;
+  64:L P[9] 2mm/sec FINE Tool_Offset,PR[92] ;
+  65:L P[10] 2mm/sec FINE Tool_Offset,PR[92] ;
+  66:L P[11] 2mm/sec FINE Tool_Offset,PR[92] ;
+  67:L P[12] 2mm/sec FINE Tool_Offset,PR[92] ;
+  68:L P[13] 2mm/sec FINE Tool_Offset,PR[92] ;
+  69:L P[14] 2mm/sec FINE Tool_Offset,PR[92] ;
+  70:L P[15] 2mm/sec FINE Tool_Offset,PR[92] ;
+  71:L P[16] 2mm/sec FINE Tool_Offset,PR[92] ;
+  72:  !depth check 15.0 mm ;
+  73:  FOLLOW UP ;
+  74:  PR[90]=LPOS ;
+  75:  R[151]=PR[90,3]+15.000 ;
+  76:  R[151]=(ABS[R[151]]) ;
+  77:  IF R[151]>0.500,JMP LBL[90] ;
+  78:  !soft float off ;
+  79:  SOFTFLOAT END ;
+  80:  R[150]=1 ;
+  81:  END ;
+  82:  LBL[90:ARIE FAILED] ;
+  83:  !error: stop condition failed ;
+  84:  FOLLOW UP ;
+  85:  SOFTFLOAT END ;
+  86:  PR[90]=LPOS ;
+  87:  PR[90,3]=PR[90,3]+30.000 ;
+  88:L PR[90] 10mm/sec FINE ;
+  89:L P[1] 20mm/sec FINE ;
+  90:  R[150]=2 ;
+  91:  MESSAGE[ARIE INSERT FAILED] ;
+  92:  ABORT ;
 /POS
 P[1]{
    GP1:
@@ -92,20 +133,20 @@ P[3]{
 P[4]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
-	W =   -16.972 deg,	P =     9.112 deg,	R =    -1.362 deg
+	X =      .729  mm,	Y =     1.496  mm,	Z =     7.094  mm,
+	W =    16.972 deg,	P =    -9.112 deg,	R =    -1.362 deg
 };
 P[5]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
-	W =   -16.736 deg,	P =     9.547 deg,	R =      .093 deg
+	X =     -.049  mm,	Y =     -.089  mm,	Z =      .167  mm,
+	W =    16.972 deg,	P =    -9.112 deg,	R =    -1.362 deg
 };
 P[6]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      .049  mm,	Y =      .090  mm,	Z =      .167  mm,
-	W =   -17.196 deg,	P =     8.671 deg,	R =    -2.814 deg
+	W =   -16.972 deg,	P =     9.112 deg,	R =    -1.362 deg
 };
 P[7]{
    GP1:
