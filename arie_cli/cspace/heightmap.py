@@ -27,7 +27,7 @@ from arie_cli.features.model import PairFeatures
 from arie_cli.tolerances import CSPACE_GOLDEN_ITERS, CSPACE_RIM_SAMPLES
 
 _CHUNK_ELEMS = 1_500_000      # samples x points per block (bounds the temporaries' memory)
-_CACHE_ELEMS = 6_000          # samples x points per lower_sep call of the sampling (in cache)
+_CACHE_ELEMS = 60_000          # samples x points per lower_sep call of the sampling (in cache)
 
 
 @dataclass(frozen=True)
@@ -460,11 +460,26 @@ def _candidates(vals: np.ndarray, n: int) -> list[np.ndarray]:
     """Indices (per column) of the n smallest local minima of each column (periodic)."""
     if n == 1:
         return [np.argmin(vals, axis=0)]
-    prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
-    locmin = (vals <= prev) & (vals <= nxt)
-    masked = np.where(locmin, vals, np.inf)
-    order = _smallest(masked, n)
+    order = _smallest(_local_minima(vals), n)
     return [order[i] for i in range(len(order))]
+
+
+def _local_minima(vals: np.ndarray) -> np.ndarray:
+    """``vals`` (samples x points) where a sample is a local minimum of its column (periodic:
+    the first and last samples are neighbours; ties count as minima), +inf elsewhere. The same
+    comparisons as against ``np.roll(vals, +-1, axis=0)``, on slices (no rolled copies)."""
+    n = vals.shape[0]
+    if n < 3:
+        prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
+        return np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
+    keep = np.empty(vals.shape, dtype=bool)
+    np.less_equal(vals[1:-1], vals[:-2], out=keep[1:-1])
+    keep[1:-1] &= vals[1:-1] <= vals[2:]
+    keep[0] = (vals[0] <= vals[-1]) & (vals[0] <= vals[1])
+    keep[-1] = (vals[-1] <= vals[-2]) & (vals[-1] <= vals[0])
+    out = np.full(vals.shape, np.inf)
+    np.copyto(out, vals, where=keep)
+    return out
 
 
 def _smallest(masked: np.ndarray, n: int) -> np.ndarray:
@@ -474,11 +489,40 @@ def _smallest(masked: np.ndarray, n: int) -> np.ndarray:
     rows = masked.shape[0]
     if n >= rows:
         return np.argsort(masked, axis=0, kind="stable")[:n]
+    if n <= _SMALLEST_BY_ARGMIN:
+        return _smallest_by_argmin(masked, n)
     kth = np.partition(masked, n - 1, axis=0)[n - 1]
     less = masked < kth
     eq = masked == kth
     sel = less | (eq & (np.cumsum(eq, axis=0) <= n - less.sum(axis=0)))
     return np.nonzero(sel.T)[1].reshape(masked.shape[1], n).T
+
+
+_SMALLEST_BY_ARGMIN = 4       # _smallest: up to this many rows by repeated argmin
+
+
+def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
+    """(n, columns): each column's n smallest values' row indices, ties to the lower index --
+    the set of :func:`_smallest` (a stable argsort's first n rows), by n passes of argmin
+    (which takes the first of equal values), each pass's row set to +inf for the next. Once a
+    column's values left are all +inf, argmin may return a row already taken (set to +inf
+    itself); the stable order goes on with the lowest row not taken, which is at most the
+    pass number. Rows come in pick order (callers use the set only)."""
+    work = masked.copy()
+    cols = np.arange(masked.shape[1])
+    out = np.empty((n, masked.shape[1]), dtype=np.intp)
+    for i in range(n):
+        k = np.argmin(work, axis=0)
+        if i:
+            taken = (out[:i] == k[None, :]).any(axis=0)
+            if taken.any():
+                tc = np.nonzero(taken)[0]
+                free = ~(np.arange(i + 1)[:, None, None] == out[None, :i, tc]).any(axis=1)
+                k[tc] = np.argmax(free, axis=0)
+        out[i] = k
+        if i + 1 < n:
+            work[k, cols] = np.inf
+    return out
 
 
 def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
@@ -490,9 +534,7 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
     (the sort order): they catch a contact narrower than the sample spacing next to a
     polygon's first corner, so they stay."""
     n, g = vals.shape
-    prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
-    masked = np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
-    order = _smallest(masked, ncand)                                     # (c, g)
+    order = _smallest(_local_minima(vals), ncand)                        # (c, g)
     best = vals.min(axis=0)
     t = s[order]                                                          # (c, g)
     lo = s[(order - 1) % n] - (order == 0)
