@@ -128,8 +128,34 @@ class Curve:
             return out
         if "prepared" not in self.cache:
             self.cache["prepared"] = _prepared_polygon(self.poly)
-        inside = _points_in_polygon(x, y, self.cache["prepared"])
+        inside = _points_in_polygon(x, y, self.cache["prepared"], self._sure_discs)
         return np.where(inside, -1.0, 1.0)
+
+    def ring_bounds(self) -> tuple[float, float]:
+        """(r_in, r_out): the polygon lies between these distances from ``center`` -- r_in below
+        its nearest point, r_out above its farthest corner, each by a margin (1e-9 relative and
+        absolute) that covers their rounding. Memoised on the curve."""
+        key = ("ring_bounds",)
+        if key not in self.cache:
+            p = self.poly
+            c = np.asarray(self.center, dtype=float)
+            e = np.roll(p, -1, axis=0) - p
+            t = np.clip(np.einsum("ij,ij->i", c - p, e) / np.einsum("ij,ij->i", e, e), 0.0, 1.0)
+            r_in = float(np.hypot(*(p + t[:, None] * e - c).T).min())
+            r_out = float(np.hypot(*(p - c).T).max())
+            self.cache[key] = (r_in * (1.0 - 1e-9) - 1e-9, r_out * (1.0 + 1e-9) + 1e-9)
+        return self.cache[key]
+
+    @cached_property
+    def _sure_discs(self) -> tuple[float, float, float, float]:
+        """(cx, cy, r_in, r_out) for the point-in-polygon test: a point nearer ``center`` than
+        r_in is inside (0 when the centre is not inside: then no such disc), one farther than
+        r_out outside (:meth:`ring_bounds`: no point of the boundary is between them and the
+        centre, resp. beyond them). Only the points between go to shapely."""
+        r_in, r_out = self.ring_bounds()
+        cx, cy = (float(v) for v in self.center)
+        centre_in = bool(_points_in_polygon(np.array([cx]), np.array([cy]), self.cache["prepared"])[0])
+        return cx, cy, (r_in if centre_in and r_in > 0.0 else 0.0), r_out
 
     def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return self.dist_out(x, y) <= 0.0
@@ -158,13 +184,26 @@ def _prepared_polygon(p: np.ndarray):
     return poly
 
 
-def _points_in_polygon(x: np.ndarray, y: np.ndarray, poly) -> np.ndarray:
+def _points_in_polygon(x: np.ndarray, y: np.ndarray, poly, discs=None) -> np.ndarray:
     """Point-in-polygon for arrays of points (shapely's vectorised test on a prepared polygon;
-    boundary counts in)."""
+    boundary counts in). ``discs`` = (cx, cy, r_in, r_out): the points strictly nearer (cx, cy)
+    than r_in are inside and those strictly farther than r_out outside without shapely (the
+    caller vouches for both discs, :meth:`Curve._sure_discs`); the same answers, cheaper where
+    most points are far from the boundary (a height map's corners over the top face)."""
     import shapely
 
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-    return shapely.intersects_xy(poly, x.ravel(), y.ravel()).reshape(x.shape)
+    shape = x.shape
+    if discs is None:
+        return shapely.intersects_xy(poly, x.ravel(), y.ravel()).reshape(shape)
+    cx, cy, r_in, r_out = discs
+    x, y = x.ravel(), y.ravel()
+    d = np.hypot(x - cx, y - cy)
+    out = d < r_in
+    ask = np.flatnonzero(~(out | (d > r_out)))
+    if len(ask):
+        out[ask] = shapely.intersects_xy(poly, x[ask], y[ask])
+    return out.reshape(shape)
 
 
 def _full(a: np.ndarray, shape: tuple) -> np.ndarray:

@@ -318,7 +318,7 @@ class Scene:
             return out
         if curve._geom[3]:                     # convex: |mitred offset| <= the distance
             return np.abs(curve.dist_out(px, py)) <= rad
-        r_in, r_out = _ring_bounds(curve)
+        r_in, r_out = curve.ring_bounds()
         d = np.hypot(px - curve.center[0], py - curve.center[1])
         return (d <= r_out + rad) & (d >= r_in - rad)
 
@@ -426,20 +426,6 @@ def _min_into(dst: np.ndarray, idx: np.ndarray | None, v: np.ndarray) -> None:
         np.minimum(dst, v, out=dst)
     else:
         dst[..., idx] = np.minimum(dst[..., idx], v)
-
-
-def _ring_bounds(curve: Curve) -> tuple[float, float]:
-    """Smallest and largest distance from the curve's centre to its polygon (mm)."""
-    key = ("ring_bounds",)
-    if key not in curve.cache:
-        p = curve.poly
-        c = np.asarray(curve.center, dtype=float)
-        e = np.roll(p, -1, axis=0) - p
-        t = np.clip(np.einsum("ij,ij->i", c - p, e) / np.einsum("ij,ij->i", e, e), 0.0, 1.0)
-        r_in = float(np.hypot(*(p + t[:, None] * e - c).T).min())
-        r_out = float(np.hypot(*(p - c).T).max())
-        curve.cache[key] = (r_in * (1.0 - 1e-9) - 1e-9, r_out * (1.0 + 1e-9) + 1e-9)
-    return curve.cache[key]
 
 
 def _where(mask: np.ndarray) -> np.ndarray | None:

@@ -1,0 +1,112 @@
+"""The z* kernel's shortcuts against the direct computations they replace, exactly (they are
+selections and comparisons, no arithmetic of their own):
+
+* the height map's candidate selection (cspace.heightmap): the local minima of sampled curve
+  values and each column's few smallest of them (np.roll comparisons; a stable argsort);
+* the non-convex polygon's point-in-polygon test with its sure discs (cspace.exact): shapely's
+  answer at every point, on and near the boundary too."""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+import pytest
+
+import arie_cli.cspace.exact as ex
+import arie_cli.cspace.heightmap  # noqa: F401  (the module; the package exports a function of that name)
+
+hm = sys.modules["arie_cli.cspace.heightmap"]
+
+
+def _sets(vals: np.ndarray, n: int) -> list[set]:
+    order = np.argsort(vals, axis=0, kind="stable")[:n]
+    return [set(order[:, j].tolist()) for j in range(vals.shape[1])]
+
+
+def _cases():
+    rng = np.random.default_rng(12)
+    for rows in (1, 2, 3, 5, 48, 257):
+        for cols in (1, 7, 300):
+            v = rng.integers(0, 6, size=(rows, cols)).astype(float)   # many ties
+            v[rng.random(v.shape) < 0.3] = np.inf                     # misses
+            v[:, :1] = np.inf                                          # a column no piece reaches
+            if cols > 2 and rows > 2:
+                v[:, 1] = np.inf
+                v[rows // 2, 1] = -1.5                                 # one finite value only
+            yield v
+            yield rng.normal(size=(rows, cols))                        # no ties
+
+
+@pytest.mark.parametrize("k", range(12))
+def test_local_minima_are_the_rolled_comparisons(k):
+    v = list(_cases())[k]
+    prev, nxt = np.roll(v, 1, axis=0), np.roll(v, -1, axis=0)
+    expect = np.where((v <= prev) & (v <= nxt), v, np.inf)
+    got = hm._local_minima(v)
+    assert got.shape == expect.shape
+    assert np.array_equal(got, expect)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
+def test_smallest_is_a_stable_argsorts_first_rows(n):
+    for v in _cases():
+        if n >= v.shape[0]:
+            continue
+        masked = hm._local_minima(v)
+        before = masked.copy()
+        got = hm._smallest(masked, n)
+        assert got.shape == (n, v.shape[1])
+        assert np.array_equal(masked, before)                         # the input is left as it was
+        assert [set(got[:, j].tolist()) for j in range(v.shape[1])] == _sets(masked, n)
+
+
+def test_smallest_by_argmin_after_the_finite_values_run_out():
+    # one finite value at row 3, the rest +inf: the stable order goes on with rows 0, 1, 2
+    col = np.full((9, 1), np.inf)
+    col[3, 0] = 2.0
+    got = hm._smallest_by_argmin(col, 4)
+    assert set(got[:, 0].tolist()) == {3, 0, 1, 2}
+    # all +inf: the first rows
+    got = hm._smallest_by_argmin(np.full((9, 2), np.inf), 3)
+    assert [set(got[:, j].tolist()) for j in range(2)] == [{0, 1, 2}] * 2
+
+
+def _keyway(n: int = 90) -> np.ndarray:
+    """A round bore of radius 6 with a 2 mm wide keyway out to x = 7.5 (CCW, non-convex)."""
+    half = math.asin(1.0 / 6.0)
+    a = np.linspace(half, 2 * math.pi - half, n)         # from (6 cos h, 1) round to (6 cos h, -1)
+    return np.vstack([np.column_stack([6 * np.cos(a), 6 * np.sin(a)]), [[7.5, -1.0], [7.5, 1.0]]])
+
+
+@pytest.mark.parametrize("shape", ["keyway", "l_shape"])
+def test_point_in_polygon_with_sure_discs_is_shapelys(shape):
+    if shape == "keyway":
+        poly, centre = _keyway(), (0.0, 0.0)
+    else:                                  # the centre outside the polygon: no inner disc
+        poly = np.array([[0, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4]], dtype=float)
+        centre = (2.0, 2.0)
+    if ex.signed_area(poly) < 0:
+        poly = poly[::-1]
+    curve = ex.Curve(centre, None, poly)
+    assert not ex.is_convex(poly)
+    rng = np.random.default_rng(5)
+    x = rng.uniform(-9, 9, 20_000)
+    y = rng.uniform(-9, 9, 20_000)
+    # the corners, edge midpoints and points 1e-12 mm either side of the edges
+    e = np.roll(poly, -1, axis=0) - poly
+    n = np.column_stack([e[:, 1], -e[:, 0]]) / np.hypot(*e.T)[:, None]
+    mid = poly + 0.5 * e
+    extra = np.vstack([poly, mid, mid + 1e-12 * n, mid - 1e-12 * n])
+    x, y = np.concatenate([x, extra[:, 0]]), np.concatenate([y, extra[:, 1]])
+    x, y = x[:20_000 + len(extra) // 2 * 2].reshape(2, -1), y[:20_000 + len(extra) // 2 * 2].reshape(2, -1)
+    got = curve.contains(x, y)                                    # a 2-d array of points
+    prepared = ex._prepared_polygon(poly)
+    expect = ex._points_in_polygon(x, y, prepared).reshape(np.shape(got))
+    assert got.dtype == bool and np.array_equal(got, expect)
+    r_in = curve._sure_discs[2]
+    assert (r_in > 5.9) if shape == "keyway" else (r_in == 0.0)
+    # a scalar point
+    assert bool(curve.contains(np.float64(0.5), np.float64(0.5))) == bool(
+        ex._points_in_polygon(np.array([0.5]), np.array([0.5]), prepared)[0])
