@@ -110,3 +110,23 @@ def test_point_in_polygon_with_sure_discs_is_shapelys(shape):
     # a scalar point
     assert bool(curve.contains(np.float64(0.5), np.float64(0.5))) == bool(
         ex._points_in_polygon(np.array([0.5]), np.array([0.5]), prepared)[0])
+
+
+def test_capture_bisection_skips_rays_whose_bracket_is_a_point():
+    """With friction, a ray whose first cell (the axis start) is a stuck start outside the basin
+    has the bracket [0, 0]: bisecting it changes nothing, so z* is not evaluated and the edge is
+    0 (the value the ten bisection steps would leave)."""
+    from arie_cli.cspace.region import HeightGrid, _capture_radius
+
+    class NoZ:
+        def zstar(self, *a, **k):
+            raise AssertionError("z* evaluated for brackets that are points")
+
+    xs = ys = np.linspace(-1.0, 1.0, 21)
+    basin = np.ones((21, 21), dtype=bool)
+    basin[10, 10] = False                       # the axis start (lo_off 0: O_p = L_p)
+    stuck = np.zeros_like(basin)
+    stuck[10, 10] = True
+    cap, capped = _capture_radius(NoZ(), HeightGrid(xs, ys, np.zeros((21, 21)), basin), stuck,
+                                  (0.0, 0.0, 0.0), 0.3)
+    assert cap == 0.0 and not capped

@@ -559,7 +559,11 @@ def _capture_radius(scene: Scene, grid: HeightGrid, stuck: np.ndarray, lo_off, f
     else:
         eps = 1e-2
         for _ in range(10):
-            if not len(sel):
+            # a ray whose bracket is a point (lo = hi: its first cell, the axis start, already
+            # fails) keeps it whatever the probes say; when every ray's is, no step changes
+            # anything and z* is not evaluated (a non-convex pair's error regions whose basin
+            # misses the axis: 10 identical calls of 72 x 17 points each)
+            if not len(sel) or bool((lo_r[sel] == hi_r[sel]).all()):
                 break
             mid = 0.5 * (lo_r[sel] + hi_r[sel])
             qx = np.cos(ang[sel]) * mid - lo_off[0]
