@@ -130,3 +130,60 @@ def test_capture_bisection_skips_rays_whose_bracket_is_a_point():
     cap, capped = _capture_radius(NoZ(), HeightGrid(xs, ys, np.zeros((21, 21)), basin), stuck,
                                   (0.0, 0.0, 0.0), 0.3)
     assert cap == 0.0 and not capped
+
+
+def _minnorm_whole_grid(u, d):
+    """The min-norm slope over every cell of the grid (the computation before the flat cells
+    were left out), for comparison."""
+    tol = 1e-9
+    best = np.full(d.shape[1:], np.inf)
+    zero_in = (d >= -tol).all(axis=0)
+
+    def feasible(gx, gy):
+        return ((u[:, 0, None, None] * gx[None] + u[:, 1, None, None] * gy[None]) <= d + tol).all(axis=0)
+    for k in range(len(u)):
+        gx, gy = d[k] * u[k, 0], d[k] * u[k, 1]
+        best = np.where(feasible(gx, gy) & (d[k] < 1e299), np.minimum(best, np.abs(d[k])), best)
+    for k in range(len(u)):
+        for m in range(k + 1, len(u)):
+            det = u[k, 0] * u[m, 1] - u[k, 1] * u[m, 0]
+            if abs(det) < 1e-9:
+                continue
+            gx = (d[k] * u[m, 1] - d[m] * u[k, 1]) / det
+            gy = (u[k, 0] * d[m] - u[m, 0] * d[k]) / det
+            ok = feasible(gx, gy) & (d[k] < 1e299) & (d[m] < 1e299)
+            best = np.where(ok, np.minimum(best, np.hypot(gx, gy)), best)
+    return np.where(zero_in | ~np.isfinite(best), 0.0, best)
+
+
+def test_minnorm_slope_on_the_cells_off_the_flat_is_the_whole_grids():
+    from arie_cli.cspace.region import _minnorm_slope
+
+    ang = np.arange(8) * math.pi / 4
+    u = np.column_stack([np.cos(ang), np.sin(ang)])
+    # z* of a cone (slope 0.4 about (0.3, -0.2)) with a flat top beyond radius 1 and a crease
+    # along x = 0: the one-sided differences of the 8 neighbours on a grid, as _grid_basin forms them
+    h = 0.05
+    xs = np.arange(-1.5, 1.5 + 1e-9, h)
+    gx, gy = np.meshgrid(xs, xs)
+    z = np.minimum(0.4 * np.hypot(gx - 0.3, gy + 0.2) + 0.2 * np.abs(gx), 0.6)
+    pad = np.pad(z, 1, constant_values=np.inf)
+    d = np.empty((8,) + z.shape)
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            if di or dj:
+                nb = pad[1 + di:1 + di + z.shape[0], 1 + dj:1 + dj + z.shape[1]]
+                k8 = int(round(math.atan2(di, dj) / (math.pi / 4))) % 8
+                d[k8] = np.where(np.isfinite(nb), (nb - z) / (h * math.hypot(di, dj)), 1e300)
+    got = _minnorm_slope(u, d)
+    assert (got == 0).mean() > 0.3                       # the flat top is left out ...
+    assert np.array_equal(got, _minnorm_whole_grid(u, d))  # ... and nothing else changes
+    # at (-0.3, -0.2), off the crease, the apex and the flat: the gradient is (-0.4 - 0.2, 0),
+    # slope 0.6 (one-sided differences over a cell: within 0.05)
+    i, j = int(np.argmin(np.abs(xs + 0.2))), int(np.argmin(np.abs(xs + 0.3)))
+    assert abs(got[i, j] - 0.6) <= 0.05
+    rng = np.random.default_rng(9)
+    d2 = rng.normal(size=(8, 13, 17))
+    d2[:, :4] = np.abs(d2[:, :4])                         # some cells with 0 in P
+    d2[3, 5:7] = 1e300                                    # neighbours off the grid
+    assert np.array_equal(_minnorm_slope(u, d2), _minnorm_whole_grid(u, d2))

@@ -368,14 +368,20 @@ def slides(descent, rise_left, rise_right, friction: float) -> np.ndarray:
 
 def _minnorm_slope(u: np.ndarray, d: np.ndarray) -> np.ndarray:
     """|min-norm point| of P = {g : g . u_k <= d_k} per cell (0 if 0 in P or P empty).
-    u: (8, 2) unit directions; d: (8, ny, nx) one-sided directional derivatives."""
+    u: (8, 2) unit directions; d: (8, ny, nx) one-sided directional derivatives.
+    Only the cells where 0 is not in P (some way down: off the flat top face) are searched,
+    each on its own (the same values as over the whole grid)."""
     tol = 1e-9
-    best = np.full(d.shape[1:], np.inf)
     zero_in = (d >= -tol).all(axis=0)
+    out = np.zeros(d.shape[1:])
+    act = np.flatnonzero(~zero_in)
+    if not len(act):
+        return out
+    d = d.reshape(len(d), -1)[:, act]                   # (8, cells searched)
+    best = np.full(len(act), np.inf)
 
     def feasible(gx, gy):
-        return ((u[:, 0, None, None] * gx[None] + u[:, 1, None, None] * gy[None]) <= d + tol
-                ).all(axis=0)
+        return ((u[:, 0, None] * gx[None] + u[:, 1, None] * gy[None]) <= d + tol).all(axis=0)
     for k in range(len(u)):
         gx, gy = d[k] * u[k, 0], d[k] * u[k, 1]
         ok = feasible(gx, gy) & (d[k] < 1e299)
@@ -389,7 +395,8 @@ def _minnorm_slope(u: np.ndarray, d: np.ndarray) -> np.ndarray:
             gy = (u[k, 0] * d[m] - u[m, 0] * d[k]) / det
             ok = feasible(gx, gy) & (d[k] < 1e299) & (d[m] < 1e299)
             best = np.where(ok, np.minimum(best, np.hypot(gx, gy)), best)
-    return np.where(zero_in | ~np.isfinite(best), 0.0, best)
+    out.ravel()[act] = np.where(np.isfinite(best), best, 0.0)
+    return out
 
 
 def test_region(scene: Scene, *, friction: float, grid_n: int = CSPACE_GRID_N,
