@@ -312,7 +312,9 @@ def distance_to_outside(mask):
     compile path; inf everywhere when no cell is False (the array's border is not outside).
 
     Exact and separable: the distance along its row to the nearest False cell of every row k,
-    g[k, j], then d^2[i, j] = min_k (i - k)^2 + g[k, j]^2."""
+    g[k, j], then d^2[i, j] = min_k (i - k)^2 + g[k, j]^2 -- taken over the row offsets
+    |i - k| = 0, 1, 2, ... until (i - k)^2 reaches the largest d^2 so far (no farther row can
+    lower any cell). Integers in floats: the same minimum, exactly, as over every k at once."""
     import numpy as np
 
     mask = np.asarray(mask, dtype=bool)
@@ -321,9 +323,15 @@ def distance_to_outside(mask):
     left = np.maximum.accumulate(np.where(mask, -np.inf, j[None, :]), axis=1)
     right = np.minimum.accumulate(np.where(mask, np.inf, j[None, :])[:, ::-1], axis=1)[:, ::-1]
     g = np.minimum(j[None, :] - left, right - j[None, :])           # (ny, nx); inf: none in the row
-    di = np.arange(ny, dtype=float)
-    d2 = ((di[:, None] - di[None, :]) ** 2)[:, :, None] + (g ** 2)[None, :, :]   # (i, k, j)
-    return np.sqrt(d2.min(axis=1))
+    g2 = g ** 2
+    d2 = g2.copy()                                                  # k = i
+    for off in range(1, ny):
+        o2 = float(off * off)
+        if o2 >= d2.max():
+            break
+        np.minimum(d2[:-off], g2[off:] + o2, out=d2[:-off])         # k = i + off
+        np.minimum(d2[off:], g2[:-off] + o2, out=d2[off:])          # k = i - off
+    return np.sqrt(d2)
 
 
 # --------------------------------------------------------------------------------------------
