@@ -187,3 +187,41 @@ def test_minnorm_slope_on_the_cells_off_the_flat_is_the_whole_grids():
     d2[:, :4] = np.abs(d2[:, :4])                         # some cells with 0 in P
     d2[3, 5:7] = 1e300                                    # neighbours off the grid
     assert np.array_equal(_minnorm_slope(u, d2), _minnorm_whole_grid(u, d2))
+
+
+def test_golden_min_is_the_textbook_section_search():
+    """heightmap._golden_min against the golden-section search written out plainly (both
+    inner points formed every step, as before they were shared): the same values bit for bit;
+    and the minimum of a parabola to the search's own bracket after its steps."""
+    from arie_cli.cspace.exact import GOLD
+    from arie_cli.tolerances import CSPACE_GOLDEN_ITERS
+
+    def plain(f, lo, hi, start):
+        a, b = np.array(lo, dtype=float), np.array(hi, dtype=float)
+        c = b - GOLD * (b - a)
+        d = a + GOLD * (b - a)
+        fc, fd = f(c), f(d)
+        best = np.minimum(start, np.minimum(fc, fd))
+        for _ in range(CSPACE_GOLDEN_ITERS):
+            left = fc < fd
+            b = np.where(left, d, b)
+            a = np.where(left, a, c)
+            nc = np.where(left, b - GOLD * (b - a), d)
+            nd = np.where(left, c, a + GOLD * (b - a))
+            new = np.where(left, nc, nd)
+            fnew = f(new)
+            fc, fd = np.where(left, fnew, fd), np.where(left, fc, fnew)
+            c, d = nc, nd
+            best = np.minimum(best, fnew)
+        return best
+
+    rng = np.random.default_rng(4)
+    centre = rng.uniform(-1, 2, 500)
+    f = lambda t: np.abs(np.sin(3 * t - centre)) + 0.1 * (t - centre) ** 2   # noqa: E731
+    lo, hi = rng.uniform(-2, 0, 500), rng.uniform(0.5, 3, 500)
+    start = np.full(500, np.inf)
+    assert np.array_equal(hm._golden_min(f, lo, hi, start), plain(f, lo, hi, start))
+    q = lambda t: (t - 0.3) ** 2 + 1.0                                            # noqa: E731
+    width = (1.0 - -1.0) * GOLD ** (CSPACE_GOLDEN_ITERS + 1)
+    got = hm._golden_min(q, np.array([-1.0]), np.array([1.0]), np.array([np.inf]))[0]
+    assert 1.0 <= got <= 1.0 + width ** 2

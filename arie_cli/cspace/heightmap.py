@@ -527,12 +527,13 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
     hi = s[(order + 1) % n] + (order == n - 1)
     dt = np.maximum(t - lo, hi - t)
     u = np.linspace(-1.0, 1.0, m)[:, None, None]
+    ci, gi = np.indices(t.shape)                  # gather each (candidate, point)'s best row
     for _ in range(levels):
         tt = t[None] + u * dt[None]                                       # (m, c, g)
         v = f(tt)
         k = np.argmin(v, axis=0)
-        t = np.take_along_axis(tt, k[None], axis=0)[0]
-        best = np.minimum(best, np.take_along_axis(v, k[None], axis=0)[0].min(axis=0))
+        t = tt[k, ci, gi]
+        best = np.minimum(best, v[k, ci, gi].min(axis=0))
         dt = dt * 2.0 / (m - 1)
     return best
 
@@ -548,9 +549,10 @@ def _golden_min(f, lo: np.ndarray, hi: np.ndarray, start: np.ndarray) -> np.ndar
         left = fc < fd                        # minimum in [a, d]
         b = np.where(left, d, b)
         a = np.where(left, a, c)
-        nc = np.where(left, b - GOLD * (b - a), d)
-        nd = np.where(left, c, a + GOLD * (b - a))
-        new = np.where(left, nc, nd)
+        g = GOLD * (b - a)
+        new = np.where(left, b - g, a + g)    # the new inner point: c on the left, d on the right
+        nc = np.where(left, new, d)
+        nd = np.where(left, c, new)
         fnew = f(new)
         fc, fd = np.where(left, fnew, fd), np.where(left, fc, fnew)
         c, d = nc, nd
