@@ -92,14 +92,14 @@ class Curve:
             return self.center[0] + self.radius * np.cos(a), self.center[1] + self.radius * np.sin(a)
         cum, dcum, px, py, dx, dy = self._segments
         i = np.minimum(np.searchsorted(cum, s, side="right") - 1, len(px) - 1)   # s >= cum[0]
-        t = s - np.take(cum, i)
-        t /= np.take(dcum, i)
-        x = np.take(dx, i)
+        t = s - cum.take(i)                  # ndarray.take: np.take without its wrapper
+        t /= dcum.take(i)
+        x = dx.take(i)
         x *= t
-        x += np.take(px, i)
-        y = np.take(dy, i)
+        x += px.take(i)
+        y = dy.take(i)
         y *= t
-        y += np.take(py, i)
+        y += py.take(i)
         return x, y
 
     @cached_property
