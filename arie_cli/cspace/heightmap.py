@@ -27,7 +27,7 @@ from arie_cli.features.model import PairFeatures
 from arie_cli.tolerances import CSPACE_GOLDEN_ITERS, CSPACE_RIM_SAMPLES
 
 _CHUNK_ELEMS = 1_500_000      # samples x points per block (bounds the temporaries' memory)
-_CACHE_ELEMS = 6_000          # samples x points per lower_sep call of the sampling (in cache)
+_CACHE_ELEMS = 60_000          # samples x points per lower_sep call of the sampling (in cache)
 
 
 @dataclass(frozen=True)
@@ -318,7 +318,7 @@ class Scene:
             return out
         if curve._geom[3]:                     # convex: |mitred offset| <= the distance
             return np.abs(curve.dist_out(px, py)) <= rad
-        r_in, r_out = _ring_bounds(curve)
+        r_in, r_out = curve.ring_bounds()
         d = np.hypot(px - curve.center[0], py - curve.center[1])
         return (d <= r_out + rad) & (d >= r_in - rad)
 
@@ -428,20 +428,6 @@ def _min_into(dst: np.ndarray, idx: np.ndarray | None, v: np.ndarray) -> None:
         dst[..., idx] = np.minimum(dst[..., idx], v)
 
 
-def _ring_bounds(curve: Curve) -> tuple[float, float]:
-    """Smallest and largest distance from the curve's centre to its polygon (mm)."""
-    key = ("ring_bounds",)
-    if key not in curve.cache:
-        p = curve.poly
-        c = np.asarray(curve.center, dtype=float)
-        e = np.roll(p, -1, axis=0) - p
-        t = np.clip(np.einsum("ij,ij->i", c - p, e) / np.einsum("ij,ij->i", e, e), 0.0, 1.0)
-        r_in = float(np.hypot(*(p + t[:, None] * e - c).T).min())
-        r_out = float(np.hypot(*(p - c).T).max())
-        curve.cache[key] = (r_in * (1.0 - 1e-9) - 1e-9, r_out * (1.0 + 1e-9) + 1e-9)
-    return curve.cache[key]
-
-
 def _where(mask: np.ndarray) -> np.ndarray | None:
     """Indices where ``mask`` holds, None when it holds everywhere."""
     if mask.all():
@@ -460,11 +446,26 @@ def _candidates(vals: np.ndarray, n: int) -> list[np.ndarray]:
     """Indices (per column) of the n smallest local minima of each column (periodic)."""
     if n == 1:
         return [np.argmin(vals, axis=0)]
-    prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
-    locmin = (vals <= prev) & (vals <= nxt)
-    masked = np.where(locmin, vals, np.inf)
-    order = _smallest(masked, n)
+    order = _smallest(_local_minima(vals), n)
     return [order[i] for i in range(len(order))]
+
+
+def _local_minima(vals: np.ndarray) -> np.ndarray:
+    """``vals`` (samples x points) where a sample is a local minimum of its column (periodic:
+    the first and last samples are neighbours; ties count as minima), +inf elsewhere. The same
+    comparisons as against ``np.roll(vals, +-1, axis=0)``, on slices (no rolled copies)."""
+    n = vals.shape[0]
+    if n < 3:
+        prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
+        return np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
+    keep = np.empty(vals.shape, dtype=bool)
+    np.less_equal(vals[1:-1], vals[:-2], out=keep[1:-1])
+    keep[1:-1] &= vals[1:-1] <= vals[2:]
+    keep[0] = (vals[0] <= vals[-1]) & (vals[0] <= vals[1])
+    keep[-1] = (vals[-1] <= vals[-2]) & (vals[-1] <= vals[0])
+    out = np.full(vals.shape, np.inf)
+    np.copyto(out, vals, where=keep)
+    return out
 
 
 def _smallest(masked: np.ndarray, n: int) -> np.ndarray:
@@ -474,11 +475,40 @@ def _smallest(masked: np.ndarray, n: int) -> np.ndarray:
     rows = masked.shape[0]
     if n >= rows:
         return np.argsort(masked, axis=0, kind="stable")[:n]
+    if n <= _SMALLEST_BY_ARGMIN:
+        return _smallest_by_argmin(masked, n)
     kth = np.partition(masked, n - 1, axis=0)[n - 1]
     less = masked < kth
     eq = masked == kth
     sel = less | (eq & (np.cumsum(eq, axis=0) <= n - less.sum(axis=0)))
     return np.nonzero(sel.T)[1].reshape(masked.shape[1], n).T
+
+
+_SMALLEST_BY_ARGMIN = 4       # _smallest: up to this many rows by repeated argmin
+
+
+def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
+    """(n, columns): each column's n smallest values' row indices, ties to the lower index --
+    the set of :func:`_smallest` (a stable argsort's first n rows), by n passes of argmin
+    (which takes the first of equal values), each pass's row set to +inf for the next. Once a
+    column's values left are all +inf, argmin may return a row already taken (set to +inf
+    itself); the stable order goes on with the lowest row not taken, which is at most the
+    pass number. Rows come in pick order (callers use the set only)."""
+    work = masked.copy()
+    cols = np.arange(masked.shape[1])
+    out = np.empty((n, masked.shape[1]), dtype=np.intp)
+    for i in range(n):
+        k = np.argmin(work, axis=0)
+        if i:
+            taken = (out[:i] == k[None, :]).any(axis=0)
+            if taken.any():
+                tc = np.nonzero(taken)[0]
+                free = ~(np.arange(i + 1)[:, None, None] == out[None, :i, tc]).any(axis=1)
+                k[tc] = np.argmax(free, axis=0)
+        out[i] = k
+        if i + 1 < n:
+            work[k, cols] = np.inf
+    return out
 
 
 def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
@@ -490,21 +520,20 @@ def _zoom_min(f, s: np.ndarray, vals: np.ndarray, ncand: int, levels: int = 5,
     (the sort order): they catch a contact narrower than the sample spacing next to a
     polygon's first corner, so they stay."""
     n, g = vals.shape
-    prev, nxt = np.roll(vals, 1, axis=0), np.roll(vals, -1, axis=0)
-    masked = np.where((vals <= prev) & (vals <= nxt), vals, np.inf)
-    order = _smallest(masked, ncand)                                     # (c, g)
+    order = _smallest(_local_minima(vals), ncand)                        # (c, g)
     best = vals.min(axis=0)
     t = s[order]                                                          # (c, g)
     lo = s[(order - 1) % n] - (order == 0)
     hi = s[(order + 1) % n] + (order == n - 1)
     dt = np.maximum(t - lo, hi - t)
     u = np.linspace(-1.0, 1.0, m)[:, None, None]
+    ci, gi = np.indices(t.shape)                  # gather each (candidate, point)'s best row
     for _ in range(levels):
         tt = t[None] + u * dt[None]                                       # (m, c, g)
         v = f(tt)
         k = np.argmin(v, axis=0)
-        t = np.take_along_axis(tt, k[None], axis=0)[0]
-        best = np.minimum(best, np.take_along_axis(v, k[None], axis=0)[0].min(axis=0))
+        t = tt[k, ci, gi]
+        best = np.minimum(best, v[k, ci, gi].min(axis=0))
         dt = dt * 2.0 / (m - 1)
     return best
 
@@ -520,9 +549,10 @@ def _golden_min(f, lo: np.ndarray, hi: np.ndarray, start: np.ndarray) -> np.ndar
         left = fc < fd                        # minimum in [a, d]
         b = np.where(left, d, b)
         a = np.where(left, a, c)
-        nc = np.where(left, b - GOLD * (b - a), d)
-        nd = np.where(left, c, a + GOLD * (b - a))
-        new = np.where(left, nc, nd)
+        g = GOLD * (b - a)
+        new = np.where(left, b - g, a + g)    # the new inner point: c on the left, d on the right
+        nc = np.where(left, new, d)
+        nd = np.where(left, c, new)
         fnew = f(new)
         fc, fd = np.where(left, fnew, fd), np.where(left, fc, fnew)
         c, d = nc, nd
