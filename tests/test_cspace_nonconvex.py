@@ -272,8 +272,10 @@ def test_keyed_shaft_stable_point_is_where_the_aligned_peg_descends(parts_dir):
 
 def test_a_yaw_turn_never_ends_where_the_peg_does_not_fit(parts_dir):
     """The (theta_z, z) entry of a non-convex pair exists only at a yaw where the peg fits the
-    bore upright (tilt.fits): the library cross tilted 19.2 deg about h60 sits deepest turned
-    -1.875 deg, where its arms are off their slots (it fits only within +-0.41 deg)."""
+    bore upright (tilt.fits): the library cross tilted 19.2 deg about h60 (not one of its mirror
+    lines) descends deepest from its stable point turned -1.25 deg (-1.875 deg when the curve
+    was the lowest z* near the hole, which jumped basins), where its arms are off their slots
+    (it fits only within +-0.41 deg)."""
     from arie_cli.cspace.analysis import _Clock, _yaw_subspace
     from arie_cli.cspace.tilt import fits
     from arie_cli.pipeline import load_pair
@@ -282,7 +284,7 @@ def test_a_yaw_turn_never_ends_where_the_peg_does_not_fit(parts_dir):
     scene = Scene(HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg),
                   Orientation("h60", 19.199244233993625))
     e, curve = _yaw_subspace(scene, 0.1, 1.5, pair, _Clock(60.0, None), {}, "basin")
-    assert e.yaw_deg == pytest.approx(-1.875, abs=1e-9)
+    assert e.yaw_deg == pytest.approx(-1.25, abs=1e-9)
     assert min(curve.z_mm) == curve.z_mm[curve.yaw_deg.index(e.yaw_deg)]
     assert not fits(pair.peg.layers[0].section, pair.hole.section, 0.0, "h60", math.radians(e.yaw_deg))
     assert not e.exists and "does not fit the bore upright" in e.reason
