@@ -57,11 +57,12 @@ def fits(peg: Section, hole: Section, theta: float, axis: str = "x", yaw: float 
         return peg.diameter_mm / 2.0 / math.cos(theta) <= hole.diameter_mm / 2.0
     pts = _stretched_points(peg, theta, axis, yaw)
     if hc.poly is None:
-        from arie_cli.cspace.simplex import nelder_mead   # a polygon peg in a round hole only
+        from scipy.optimize import minimize   # a polygon peg in a round hole only
 
         f = lambda t: float(np.hypot(pts[:, 0] - t[0], pts[:, 1] - t[1]).max())  # noqa: E731
-        _, fun = nelder_mead(f, pts.mean(axis=0), xatol=1e-10, fatol=1e-12, maxiter=4000)
-        return fun <= hc.radius
+        r = minimize(f, pts.mean(axis=0), method="Nelder-Mead",
+                     options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
+        return r.fun <= hc.radius
     p = hc.poly
     if not is_convex(p):
         return _fits_nonconvex(pts, p)
@@ -101,6 +102,7 @@ def largest_inset(n: np.ndarray, b: np.ndarray) -> float:
 def _fits_nonconvex(pts: np.ndarray, hole: np.ndarray) -> bool:
     """Translation containment in a non-convex mouth: minimise the area of the stretched
     outline outside the mouth over the translation (Nelder-Mead from the aligned position)."""
+    from scipy.optimize import minimize
     from shapely.affinity import translate
     from shapely.geometry import Polygon
 
@@ -111,11 +113,10 @@ def _fits_nonconvex(pts: np.ndarray, hole: np.ndarray) -> bool:
     f = lambda t: float(translate(pp, t[0], t[1]).difference(hp).area)  # noqa: E731
     if f((0.0, 0.0)) <= 1e-12:
         return True
-    from arie_cli.cspace.simplex import nelder_mead
-
-    _, fun = nelder_mead(f, np.zeros(2), xatol=1e-7, fatol=1e-14, maxiter=400,
-                         initial_simplex=[[0, 0], [0.05, 0], [0, 0.05]])
-    return bool(fun <= 1e-12)
+    r = minimize(f, np.zeros(2), method="Nelder-Mead",
+                 options={"xatol": 1e-7, "fatol": 1e-14, "maxiter": 400,
+                          "initial_simplex": [[0, 0], [0.05, 0], [0, 0.05]]})
+    return bool(r.fun <= 1e-12)
 
 
 def min_tilt_deg(peg: Section, hole: Section, tilt_axis: str = "x", yaw_deg: float = 0.0) -> float:
