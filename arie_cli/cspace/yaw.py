@@ -71,7 +71,13 @@ def mirror_symmetric(section: Section, axis: str) -> bool:
     if section.kind == "round":
         return True
     a = tilt_axis_deg(axis) % 180.0
-    return any(min(abs(a - d), 180.0 - abs(a - d)) <= _AXIS_TOL_DEG for d in mirror_lines_deg(section))
+    return any(_same_line(a, d) for d in mirror_lines_deg(section))
+
+
+def _same_line(a: float, b: float) -> bool:
+    """Two line directions (deg, mod 180) are one, to ``_AXIS_TOL_DEG``."""
+    d = abs(a - b) % 180.0
+    return min(d, 180.0 - d) <= _AXIS_TOL_DEG
 
 
 def _outline_maps_onto_itself(pts, f) -> bool:
@@ -130,9 +136,8 @@ def _symmetry_words(peg: Section, bore: Section, axis: str) -> str:
 
     a = tilt_axis_deg(axis) % 180.0
     peg_lines = mirror_lines_deg(peg)
-    common = [d for d in mirror_lines_deg(bore)
-              if any(abs(d - e) <= 1e-3 or abs(abs(d - e) - 180.0) <= 1e-3 for e in peg_lines)]
-    on = any(abs(a - d) <= 1e-3 or abs(abs(a - d) - 180.0) <= 1e-3 for d in common)
+    common = [d for d in mirror_lines_deg(bore) if any(_same_line(d, e) for e in peg_lines)]
+    on = mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)
     lines = ", ".join(f"{d:.3f}" for d in common) + " deg" if common else "none"
     half = half_turn_symmetric(peg) and half_turn_symmetric(bore)
     return (f"the tilt plane (axis {axis}, {a:.3f} deg) is {'' if on else 'not '}a mirror line of the pair "
@@ -188,10 +193,10 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     if peg.kind == "round" or bore.kind == "round":
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
     convex = peg.kind == "convex_polygon" and bore.kind == "convex_polygon"
-    if not convex and not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
-        return (), (f"no yaw probe: for this non-convex pair {_symmetry_words(peg, bore, axis)}, so the "
-                    "mirrored probe would not cancel the cross-tilt term; its yaw error is not removed")
     if not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
+        if not convex:
+            return (), (f"no yaw probe: for this non-convex pair {_symmetry_words(peg, bore, axis)}, so the "
+                        "mirrored probe would not cancel the cross-tilt term; its yaw error is not removed")
         return (), (f"no yaw probe: the peg's or the bore's outline is not its own mirror image through the "
                     f"tilt plane (tilt about {axis}), so the mirrored probe would not cancel the cross-tilt "
                     "term; the yaw error is not removed")
