@@ -130,6 +130,9 @@ def render_region_table(doc: dict, console=None) -> None:
                      else "") + f" ({rb['reason']})")
     else:
         con.print(f"rotate back: none ({rb['reason']})")
+    held = doc.get("held_yaw")
+    if held is not None:
+        con.print(f"held yaw (with yaw probes): {held['aim_deg']:+.3f} deg ({held['reason']})")
 
 
 @app.command("analyze")

@@ -53,6 +53,10 @@ _YAW_XTOL_MM, _YAW_FINE_XTOL_MM, _YAW_TIE_MM = 1e-4, 1e-6, 2e-3
 # A polygon peg in a round bore: yaws scanned over the outline's period, and how many of the best
 # are tested again at +- the orientation uncertainty (see _best_yaw).
 _YAW_SCAN_N, _YAW_SCAN_KEEP = 12, 3
+# The yaw held after the probes (see _held_yaw): residual yaws k T / _HELD_YAW_SAMPLES each way,
+# 0 < k < _HELD_YAW_SAMPLES (at T itself the peg fits with no room), T the upright-fit turn
+# found by _HELD_YAW_BISECT halvings of the yaw uncertainty.
+_HELD_YAW_SAMPLES, _HELD_YAW_BISECT = 4, 30
 
 
 def _r(x: float | None, nd: int = _ND):
@@ -134,6 +138,28 @@ class YawCurve:
 
 
 @dataclass(frozen=True)
+class HeldYaw:
+    """The yaw held after the yaw probes, relative to the yaw stage's minimum (deg): the middle
+    of the band of residual yaws from which the rotate-back still inserts (:func:`_held_yaw`)."""
+
+    aim_deg: float
+    band_deg: tuple[float, float] | None     # the residuals tested that pass, lowest and highest
+    fit_deg: tuple[float, float] | None      # the turns each way at which the peg fits upright
+    # (both None: not tested, the band is symmetric by the pair's mirror symmetry)
+    samples: tuple[tuple[float, bool], ...]  # (residual, rotate-back inserts) in test order
+    reason: str
+    entry: RegionEntry | None = field(default=None, compare=False, repr=False)   # at the aim
+    rotate_back: RotateBack | None = None    # from the aim's stable point (None: aim 0)
+
+    def to_json(self) -> dict:
+        return {"aim_deg": _r(self.aim_deg),
+                "band_deg": None if self.band_deg is None else [_r(v) for v in self.band_deg],
+                "fit_deg": None if self.fit_deg is None else [_r(v) for v in self.fit_deg],
+                "samples": [{"residual_deg": _r(y), "inserts": ok} for y, ok in self.samples],
+                "reason": self.reason}
+
+
+@dataclass(frozen=True)
 class CSpaceResult:
     tilt_deg: float
     tilt_axis: str
@@ -146,6 +172,7 @@ class CSpaceResult:
     arie: tuple[RegionEntry, ...]
     rotate_back: RotateBack
     yaw_curve: YawCurve | None = None
+    held_yaw: HeldYaw | None = None          # polygon bores with a yaw stage (issue 10)
 
     @property
     def exists(self) -> bool:
@@ -167,7 +194,8 @@ class CSpaceResult:
         return {"tilt_deg": _r(self.tilt_deg), "min_tilt_deg": _r(self.min_tilt_deg),
                 "tilt_reason": self.tilt_reason, "friction": _r(self.friction),
                 "arie": [e.to_json() for e in self.arie],
-                "rotate_back": self.rotate_back.to_json()}
+                "rotate_back": self.rotate_back.to_json(),
+                **({"held_yaw": self.held_yaw.to_json()} if self.held_yaw is not None else {})}
 
 
 def _entry(test: RegionTest, o: Orientation, stage: int, extra: str = "") -> RegionEntry:
@@ -237,6 +265,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
         entries += found.entries
     chosen = found.chosen
     yaw_curve = None
+    held = None
     if bore.kind != "round" and chosen:
         say("(theta_z, z): depth against yaw")
         e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock, setup.tests,
@@ -247,6 +276,10 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
         last = chosen[-1]
         rb = _rotate_back(clock, hole, peg,
                           chosen[0][0], last[0], friction, pair, stages[-1])
+        if (bore.kind != "round" and len(chosen) == 1 and rb.steps > 0 and e2.exists
+                and pair.peg.layers[chosen[0][0].stage].section.kind != "round"):
+            say("rotate-back: the residual yaws it inserts from")
+            held = _held_yaw(setup, chosen[0][0], float(e2.yaw_deg), rb, stages[-1])
     else:
         rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
     return CSpaceResult(tilt_deg=float(found.tilt_deg), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
@@ -254,7 +287,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
                         min_tilt_deg=float(found.min_tilt_deg), tilt_reason=found.tilt_reason,
                         friction=float(friction), uncertainty_deg=float(uncertainty_deg),
                         uncertainty_mm=float(uncertainty_mm), arie=tuple(entries),
-                        rotate_back=rb, yaw_curve=yaw_curve)
+                        rotate_back=rb, yaw_curve=yaw_curve, held_yaw=held)
 
 
 @dataclass(frozen=True)
@@ -724,16 +757,124 @@ def _stable_z(scene: Scene, centre: np.ndarray, xtol: float) -> tuple[np.ndarray
     return refine_min(scene, np.array([xs[j], ys[i]]), 1.5 * (xs[1] - xs[0]), xtol=xtol, planes=False)
 
 
+def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, last_layer: int) -> HeldYaw:
+    """Where to hold the yaw after the yaw probes (issue 10). The probes leave a residual yaw of
+    either sign (a few tenths of a degree in simulation), but the rotate-back need not insert
+    from both: where the lowest corner meets the mouth's corner askew (the triangle) one sign
+    turns the corner's edge onto the wall and the descent after a step is too shallow to beat
+    friction (unseen tri8, 8.00 in 8.09: every residual of +0.09 to +0.37 deg sticks at
+    13-15 deg, every one of -0.09 to -0.28 deg inserts). So the rotate-back is tested, with the
+    orientation rigid and the plan's own step count, from the first stage's stable point at
+    the residuals +-k T/4 (k = 1..3; T each way the largest turn at which the peg fits the bore
+    upright, at most the yaw uncertainty; at T itself there is no room), outward from 0 until
+    one fails; the band is the run
+    of passing residuals through 0 and the program holds its middle (0 for a symmetric band:
+    the square's is {0} -- every residual sticks in the rigid test -- and keeps yaw 0). The
+    middle is tested again with the full region test; if it fails there, the passing sample
+    nearest it (toward 0 on a tie). ``y0``: the yaw stage's minimum, the yaw the probes find."""
+    from arie_cli.cspace.yaw import mirror_symmetric
+    from arie_cli.ir import tilt_axis_deg, tilt_axis_name
+
+    stage, axis, t = first.stage, first.tilt_axis, float(first.tilt_deg)
+    peg_sec = setup.pair.peg.layers[stage].section
+    u = float(setup.uncertainty_deg)
+    # The reflection through the vertical plane of the lean (the line square to the tilt axis)
+    # keeps the tilt and turns a residual yaw into its opposite: a pair that is its own mirror
+    # image there (every layer of peg and bore) has a symmetric band, whose middle is 0.
+    lean = tilt_axis_name(tilt_axis_deg(axis) + 90.0)
+    secs = [la.section for la in setup.pair.peg.layers] + [la.section for la in setup.pair.hole.layers] + [setup.bore]
+    if y0 == 0.0 and all(mirror_symmetric(sec, lean) for sec in secs):
+        return HeldYaw(0.0, None, None, (),
+                       f"the pair is its own mirror image through the vertical plane of the lean (the line at "
+                       f"{tilt_axis_deg(lean):.3f} deg), which keeps the tilt and turns a residual yaw into its "
+                       "opposite: the rotate-back inserts from a band of residual yaws symmetric about 0, and "
+                       "the yaw stage's minimum is held (not tested)")
+
+    def fit(y: float) -> bool:
+        return fits(peg_sec, setup.bore, 0.0, axis, math.radians(y0 + y))
+
+    def fit_limit(sign: int) -> float:
+        if u <= 0.0 or not fit(0.0):
+            return 0.0
+        if fit(sign * u):
+            return u
+        lo, hi = 0.0, u
+        for _ in range(_HELD_YAW_BISECT):
+            m = 0.5 * (lo + hi)
+            lo, hi = (m, hi) if fit(sign * m) else (lo, m)
+        return lo
+
+    got: dict[tuple[float, bool], tuple[RegionEntry, RotateBack] | None] = {}
+
+    def inserts(y: float, coarse: bool = True) -> tuple[RegionEntry, RotateBack] | None:
+        key = (round(y, 12), coarse)
+        if key not in got:
+            setup.clock.check(f"the rotate-back at a residual yaw of {y:+.3f} deg")
+            o = Orientation(axis, t, y0 + y)
+            test = _region_test(setup.tests, Scene(setup.hole, setup.peg, o), setup.friction, stage,
+                                coarse=coarse, capture=setup.capture)
+            res = None
+            if test.exists:
+                e = _entry(test, o, stage)
+                r = _rotate_back(setup.clock, setup.hole, setup.peg, e, e, setup.friction, setup.pair,
+                                 last_layer, counts=(rb.steps,))
+                res = (e, r) if r.steps > 0 else None
+            got[key] = res
+        return got[key]
+
+    limits = (fit_limit(-1), fit_limit(+1))
+    samples: list[tuple[float, bool]] = []
+    ends = [0.0, 0.0]
+    passing = [0.0]
+    for side, sign in ((0, -1), (1, +1)):
+        h = limits[side] / _HELD_YAW_SAMPLES
+        for k in range(1, _HELD_YAW_SAMPLES if h > 0 else 1):    # not T itself: no room there
+            y = sign * k * h
+            ok = fit(y) and inserts(y) is not None
+            samples.append((y, ok))
+            if not ok:
+                break
+            ends[side] = y
+            passing.append(y)
+    band = (ends[0], ends[1])
+    # to the document's 1e-6 deg: the two fit turns of a symmetric pair agree only to the
+    # bisection's last step, and a band symmetric to that is symmetric
+    mid = round(0.5 * (band[0] + band[1]), _ND) + 0.0
+    fit_deg = (-limits[0], limits[1])
+    fit_txt = f"the peg fits upright within [{fit_deg[0]:+.3f}, {fit_deg[1]:+.3f}] deg"
+    tried = ", ".join(f"{y:+.3f}{'' if ok else ' (fails)'}" for y, ok in samples)
+    head = (f"rotate-back from residual yaws ({fit_txt}; orientation rigid, {rb.steps} steps): "
+            f"{tried or 'none tested'}; it inserts over [{band[0]:+.3f}, {band[1]:+.3f}] deg")
+    if mid == 0.0:
+        return HeldYaw(0.0, band, fit_deg, tuple(samples),
+                       head + ", whose middle is 0: the yaw stage's minimum is held")
+    full = inserts(mid, coarse=False)
+    aim = mid
+    if full is None:
+        aim = min(passing, key=lambda y: (abs(y - mid), abs(y)))
+        full = inserts(aim, coarse=False) if aim != 0.0 else None
+    why = (head + f": after the probes the peg is held at {aim:+.3f} deg from the yaw stage's minimum, "
+           + ("the band's middle" if aim == mid else
+              f"the passing residual nearest the band's middle ({mid:+.3f} deg does not insert)"))
+    if full is None:
+        return HeldYaw(0.0, band, fit_deg, tuple(samples),
+                       head + f"; the full region test at {aim:+.3f} deg finds no insertion: the yaw "
+                       "stage's minimum is held")
+    return HeldYaw(aim, band, fit_deg, tuple(samples), why, full[0], full[1])
+
+
 def _rotate_back(clock: _Clock, hole: HoleModel, peg: PegModel, first: RegionEntry, last: RegionEntry,
-                 friction: float, pair: PairFeatures, last_layer: int) -> RotateBack:
+                 friction: float, pair: PairFeatures, last_layer: int,
+                 counts: tuple[int, ...] | None = None) -> RotateBack:
     """Largest equal step (<= CSPACE_ROTATE_BACK_MAX_STEP_DEG) such that, pushing after each
     step, the previous stable point descends to the next orientation's stable point (lies in
-    its basin) until the peg is inserted."""
+    its basin) until the peg is inserted. ``counts``: the step counts to try (default: from the
+    largest step up to three times as many)."""
     theta = first.tilt_deg
     axis = first.tilt_axis
     n0 = max(1, math.ceil(theta / CSPACE_ROTATE_BACK_MAX_STEP_DEG - 1e-9))
     why = ""
-    for n in sorted({n0, n0 + 1, math.ceil(1.5 * n0), 2 * n0, 3 * n0}):
+    for n in (sorted(set(counts)) if counts else sorted({n0, n0 + 1, math.ceil(1.5 * n0), 2 * n0, 3 * n0})):
         step = theta / n
         q = np.array(first.stable_point_mm[:2])
         z_prev = float(first.stable_point_mm[2])

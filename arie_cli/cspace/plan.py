@@ -14,7 +14,7 @@ All poses: O_p in the hole frame, mm / deg (:class:`arie_cli.ir.Pose`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable
 
 from arie_cli import ir
@@ -79,6 +79,11 @@ class InsertionPlan:
     subspace: str
     notes: tuple[str, ...]
     options: DesignOptions
+    held_yaw_deg: float | None = None   # yaw held after the probes (stage poses); None: yaw_deg
+
+    @property
+    def yaw_after_probes_deg(self) -> float:
+        return self.yaw_deg if self.held_yaw_deg is None else self.held_yaw_deg
 
 
 # --------------------------------------------------------------------------------------------
@@ -152,19 +157,30 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
                     probe_why += "; " + bias_why
     if probe_why:
         notes.append(probe_why)
+    held = result.held_yaw if probes else None
+    hold_yaw = yaw
+    if held is not None:
+        # the residual yaw the probes leave is aimed into the middle of the rotate-back's band
+        # (cspace.analysis._held_yaw): the first stage's push and rotate-back at that yaw
+        notes.append(f"held yaw: {held.reason}")
+        if held.aim_deg != 0.0:
+            hold_yaw = yaw + held.aim_deg
+            rb = held.rotate_back
+            result = replace(result, rotate_back=rb)
+            entries = [held.entry] + entries[1:]
     notes.append(f"rotate back: {rb.reason}")
     notes.append(f"target depth {depth:.3f} mm" + (" (seated)" if seated else ""))
 
     stages: list[StagePlan] = []
     for i, e in enumerate(entries):
         nxt = entries[i + 1] if i + 1 < len(entries) else None
-        sched = _schedule(e, nxt, result, depth, yaw)
+        sched = _schedule(e, nxt, result, depth, hold_yaw)
         lay = pair.peg.layers[e.stage]
         r_k, big_r_k = _radii(lay.section, pair.hole.section)
         x, y, z = (float(v) for v in e.stable_point_mm)
         stages.append(StagePlan(
             index=i + 1, peg_layer=e.stage, hole_layer=0, tilt_deg=float(e.tilt_deg),
-            stable=ir.Pose.from_tilt(x, y, z, axis, float(e.tilt_deg), yaw), schedule=sched,
+            stable=ir.Pose.from_tilt(x, y, z, axis, float(e.tilt_deg), hold_yaw), schedule=sched,
             clearance_mm=2 * (big_r_k - r_k), contact="stable point",
             description=f"layer {e.stage + 1}: {2 * r_k:.2f} into {2 * big_r_k:.2f} mm, stable contact",
             reason=e.reason))
@@ -186,7 +202,7 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         first_contact_z_mm=-float(lo[2]) + 1e-3, approach_xy_mm=aim,
         target_depth_mm=depth, seated=seated, stages=tuple(stages),
         subspace="R3 (x, y, z), orientation fixed" + ("; yaw in (theta_z, z)" if polygon else ""),
-        notes=tuple(notes), options=options)
+        notes=tuple(notes), options=options, held_yaw_deg=None if hold_yaw == yaw else hold_yaw)
 
 
 def _region_at(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float, friction: float) -> RegionEntry:

@@ -69,8 +69,13 @@ def synthesize(pair: PairFeatures, plan: InsertionPlan, cell: ir.Cell | None = N
                                  tuple(pr.bias_deg for pr in plan.yaw_probes), cell.softfloat_yaw_condition,
                                  push_v, safe_v, force, tol.YAW_PROBE_DWELL_S, stage=1,
                                  remark=f"yaw probe at +-{tilt:.1f} deg"))
+        # the yaw the probes found, turned by the analysis' held yaw (cspace.analysis._held_yaw)
+        held = plan.yaw_after_probes_deg
+        if held != yaw:
+            eps = ir.Pose.from_tilt(x0, y0, eps_z, axis, tilt, held)
         steps.append(ir.SlowDown(eps, safe_v, safe_v, cell.safe_distance_mm, stage=1,
-                                 remark="back above the push, yaw kept"))
+                                 remark="back above the push, yaw kept" if held == yaw else
+                                 f"back above the push, yaw kept and turned {held - yaw:+.2f} deg"))
     steps.append(ir.SoftFloatOn(("x", "y", "z"), cell.softfloat_condition, stage=1, remark="soft float on"))
     stages: list[ir.Stage] = []
     start = eps

@@ -75,23 +75,23 @@ CONTROL_CODE	= 00000000 00000000;
   54:  PR[92]=PR[92]-PR[92] ;
   55:  PR[92,6]=R[152] ;
   56:  !back above the push, yaw kept ;
-  57:L P[3] 10mm/sec FINE Tool_Offset,PR[92] ;
+  57:L P[8] 10mm/sec FINE Tool_Offset,PR[92] ;
   58:  !soft float on ;
   59:  !float x,y,z cap 20 N ;
   60:  SOFTFLOAT[1] ;
   61:  !stage 1: push to stable point ;
-  62:L P[8] 2mm/sec FINE Tool_Offset,PR[92] ;
+  62:L P[9] 2mm/sec FINE Tool_Offset,PR[92] ;
   63:  !stage 1: rotate back to 0.0 ;
-  64:L P[9] 2mm/sec FINE Tool_Offset,PR[92] ;
-  65:L P[10] 2mm/sec FINE Tool_Offset,PR[92] ;
-  66:L P[11] 2mm/sec FINE Tool_Offset,PR[92] ;
-  67:L P[12] 2mm/sec FINE Tool_Offset,PR[92] ;
-  68:L P[13] 2mm/sec FINE Tool_Offset,PR[92] ;
-  69:L P[14] 2mm/sec FINE Tool_Offset,PR[92] ;
-  70:L P[15] 2mm/sec FINE Tool_Offset,PR[92] ;
-  71:L P[16] 2mm/sec FINE Tool_Offset,PR[92] ;
-  72:L P[17] 2mm/sec FINE Tool_Offset,PR[92] ;
-  73:L P[18] 2mm/sec FINE Tool_Offset,PR[92] ;
+  64:L P[10] 2mm/sec FINE Tool_Offset,PR[92] ;
+  65:L P[11] 2mm/sec FINE Tool_Offset,PR[92] ;
+  66:L P[12] 2mm/sec FINE Tool_Offset,PR[92] ;
+  67:L P[13] 2mm/sec FINE Tool_Offset,PR[92] ;
+  68:L P[14] 2mm/sec FINE Tool_Offset,PR[92] ;
+  69:L P[15] 2mm/sec FINE Tool_Offset,PR[92] ;
+  70:L P[16] 2mm/sec FINE Tool_Offset,PR[92] ;
+  71:L P[17] 2mm/sec FINE Tool_Offset,PR[92] ;
+  72:L P[18] 2mm/sec FINE Tool_Offset,PR[92] ;
+  73:L P[19] 2mm/sec FINE Tool_Offset,PR[92] ;
   74:  !depth check 20.0 mm ;
   75:  FOLLOW UP ;
   76:  PR[90]=LPOS ;
@@ -159,67 +159,73 @@ P[7]{
 P[8]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .245  mm,	Z =     -.976  mm,
-	W =    19.199 deg,	P =      .000 deg,	R =      .000 deg
+	X =      .928  mm,	Y =     2.972  mm,	Z =     6.974  mm,
+	W =    19.199 deg,	P =      .023 deg,	R =     -.065 deg
 };
 P[9]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .180  mm,	Z =     -.988  mm,
-	W =    17.279 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .240  mm,	Z =     -.974  mm,
+	W =    19.199 deg,	P =      .023 deg,	R =     -.065 deg
 };
 P[10]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .121  mm,	Z =     -.997  mm,
-	W =    15.359 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .175  mm,	Z =     -.987  mm,
+	W =    17.279 deg,	P =      .021 deg,	R =     -.066 deg
 };
 P[11]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .100  mm,	Z =    -1.130  mm,
-	W =    13.439 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .117  mm,	Z =     -.996  mm,
+	W =    15.359 deg,	P =      .018 deg,	R =     -.067 deg
 };
 P[12]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .100  mm,	Z =    -1.376  mm,
-	W =    11.520 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .104  mm,	Z =    -1.164  mm,
+	W =    13.439 deg,	P =      .016 deg,	R =     -.067 deg
 };
 P[13]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .100  mm,	Z =    -1.679  mm,
-	W =     9.600 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .104  mm,	Z =    -1.417  mm,
+	W =    11.520 deg,	P =      .014 deg,	R =     -.068 deg
 };
 P[14]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.058  mm,	Y =      .100  mm,	Z =    -2.080  mm,
-	W =     7.680 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .104  mm,	Z =    -1.728  mm,
+	W =     9.600 deg,	P =      .012 deg,	R =     -.068 deg
 };
 P[15]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.043  mm,	Y =      .075  mm,	Z =    -2.080  mm,
-	W =     5.760 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.051  mm,	Y =      .104  mm,	Z =    -2.142  mm,
+	W =     7.680 deg,	P =      .009 deg,	R =     -.068 deg
 };
 P[16]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.029  mm,	Y =      .050  mm,	Z =    -2.080  mm,
-	W =     3.840 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.038  mm,	Y =      .078  mm,	Z =    -2.142  mm,
+	W =     5.760 deg,	P =      .007 deg,	R =     -.069 deg
 };
 P[17]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     -.014  mm,	Y =      .025  mm,	Z =    -2.080  mm,
-	W =     1.920 deg,	P =      .000 deg,	R =      .000 deg
+	X =     -.025  mm,	Y =      .052  mm,	Z =    -2.142  mm,
+	W =     3.840 deg,	P =      .005 deg,	R =     -.069 deg
 };
 P[18]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
+	X =     -.013  mm,	Y =      .026  mm,	Z =    -2.142  mm,
+	W =     1.920 deg,	P =      .002 deg,	R =     -.069 deg
+};
+P[19]{
+   GP1:
+	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =      .000  mm,	Y =      .000  mm,	Z =   -20.000  mm,
-	W =      .000 deg,	P =      .000 deg,	R =      .000 deg
+	W =      .000 deg,	P =      .000 deg,	R =     -.069 deg
 };
 /END
