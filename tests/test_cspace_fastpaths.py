@@ -225,3 +225,21 @@ def test_golden_min_is_the_textbook_section_search():
     width = (1.0 - -1.0) * GOLD ** (CSPACE_GOLDEN_ITERS + 1)
     got = hm._golden_min(q, np.array([-1.0]), np.array([1.0]), np.array([np.inf]))[0]
     assert 1.0 <= got <= 1.0 + width ** 2
+
+
+def test_wrap_unit_is_np_mod_one_bit_for_bit():
+    """exact.wrap_unit (s - floor(s)) against np.mod(s, 1.0) on random values near the curve
+    parameters, large and tiny ones, random bit patterns and the special values."""
+    rng = np.random.default_rng(21)
+    special = np.array([0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 1e-300, -1e-300, 5e-324, -5e-324,
+                        -1e-17, -1e-16, 1 - 2 ** -53, -(1 - 2 ** -53), 2.0 ** 52, -2.0 ** 52 - 0.5,
+                        2.0 ** 53, -2.0 ** 53, 2.0 ** 60, -2.0 ** 60, np.inf, -np.inf, np.nan])
+    bits = rng.integers(-2 ** 62, 2 ** 62, 200_000).view(np.float64)
+    for s in (rng.uniform(-3, 3, 500_000), rng.uniform(-1e-3, 1e-3, 100_000),
+              rng.standard_normal(100_000) * 1e6, bits, special, rng.uniform(-2, 2, (17, 4, 9))):
+        with np.errstate(invalid="ignore"):
+            want, got = np.mod(s, 1.0), ex.wrap_unit(s)
+        assert got.shape == want.shape
+        same = (got.view(np.int64) == want.view(np.int64)) | (np.isnan(got) & np.isnan(want))
+        assert same.all(), s[~same][:5]
+

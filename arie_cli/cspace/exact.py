@@ -57,6 +57,15 @@ def rotation(tilt_axis: str, tilt_rad: float, yaw_rad: float = 0.0) -> np.ndarra
     return rt @ rz
 
 
+def wrap_unit(s) -> np.ndarray:
+    """``np.mod(s, 1.0)`` bit for bit, as ``s - floor(s)`` (a tenth of its cost): the remainder
+    of x by 1 is x - trunc(x) exactly, plus 1 (one rounding) for a negative x, and that sum is
+    the exact x - floor(x) rounded once; for |x| >= 2^52 both are +0.0, as they are for -0.0.
+    tests/test_cspace_fastpaths.py checks it against np.mod on random and special values."""
+    s = np.asarray(s, dtype=float)
+    return s - np.floor(s)
+
+
 # ---------------------------------------------------------------------------------- curves --
 @dataclass(frozen=True)
 class Curve:
@@ -86,7 +95,7 @@ class Curve:
 
     def point(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Points at parameters ``s`` (any shape; periodic with period 1) -> (x, y) arrays."""
-        s = np.mod(s, 1.0)
+        s = wrap_unit(s)
         if self.poly is None:
             a = 2.0 * math.pi * s
             return self.center[0] + self.radius * np.cos(a), self.center[1] + self.radius * np.sin(a)
