@@ -243,3 +243,32 @@ def test_wrap_unit_is_np_mod_one_bit_for_bit():
         same = (got.view(np.int64) == want.view(np.int64)) | (np.isnan(got) & np.isnan(want))
         assert same.all(), s[~same][:5]
 
+
+@pytest.mark.parametrize("part", ["crankshaft", "keyed_shaft", "triangle"])
+def test_coarse_heightmap_searches_both_candidates_as_one(part, parts_dir, monkeypatch):
+    """The coarse z* searches its two candidate brackets as the rows of one golden-section
+    search; searched one after the other (the second from the first's minimum, as before) the
+    height map is the same bit for bit -- and so is the fine one, which does not search them."""
+    from arie_cli.pipeline import load_pair
+
+    d = parts_dir / part
+    if not (d / "peg.step").exists():
+        pytest.skip("part library not built")
+    pair = load_pair(d / "peg.step", d / "hole.step")
+    xs, ys = np.linspace(-1.2, 1.1, 23), np.linspace(-0.9, 1.3, 19)
+    o = hm.Orientation("x", 9.0, 4.0, (0.3, -0.2, 0.4))
+    new = hm.heightmap(pair, o, xs, ys)
+    batched = hm._golden_min
+
+    def one_after_the_other(f, lo, hi, start):
+        if np.ndim(lo) == 1:                    # another caller's single search
+            return batched(f, lo, hi, start)
+        best = start
+        for r in range(lo.shape[0]):
+            best = batched(f, lo[r], hi[r], best)
+        return best[None, :]
+
+    monkeypatch.setattr(hm, "_golden_min", one_after_the_other)
+    old = hm.heightmap(pair, o, xs, ys)
+    assert np.isfinite(new).any()
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))

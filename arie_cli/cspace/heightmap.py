@@ -248,12 +248,13 @@ class Scene:
                                                              py[idx], pieces))
                 return v
             if not fine:
-                best = vals.min(axis=0)
-                for j in _candidates(vals, 2):
-                    lo = s[(j - 1) % len(s)] - (j == 0)
-                    hi = s[(j + 1) % len(s)] + (j == len(s) - 1)
-                    best = _golden_min(f, lo, hi, best)
-                res[a:a + step] = best
+                # both candidates' brackets searched in one pass (rows of (2, points) arrays:
+                # f is elementwise, so each search takes the same steps as alone, in half the
+                # calls); the minimum over both rows is the minimum of the two searches
+                j = np.stack(_candidates(vals, 2))
+                lo = s[(j - 1) % len(s)] - (j == 0)
+                hi = s[(j + 1) % len(s)] + (j == len(s) - 1)
+                res[a:a + step] = _golden_min(f, lo, hi, vals.min(axis=0)).min(axis=0)
             else:
                 res[a:a + step] = _zoom_min(f, s, vals, 4)
         out[live] = res
