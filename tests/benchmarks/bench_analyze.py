@@ -66,6 +66,9 @@ def main() -> int:
               f"bore {doc['hole']['diameter_mm']}, chamfer {doc['hole']['chamfer_mm']}")
         import resource
 
+        from bench_compile import precompile_checkout
+
+        precompile_checkout()           # the CLI runs read bytecode, as an installed copy does
         # issue 2's target is the recognition stage (--features-only); the whole analysis
         # (configuration space too) is reported beside it
         for extra, what in ((["--features-only"], "features only"), ([], "with the ARIE analysis")):

@@ -23,6 +23,18 @@ ROOT = Path(__file__).resolve().parents[2]
 TARGET_S = 2.0
 
 
+def precompile_checkout() -> None:
+    """Write the bytecode of the checkout's package (``arie_cli/**/__pycache__``, ignored by
+    git), as ``pip install .`` does for an installed copy, before timing fresh processes of it.
+    Python reads existing bytecode even when PYTHONDONTWRITEBYTECODE is set (this project's
+    machines set it); it only never writes it, so without this step every timed run of the
+    checkout recompiled its ~67 modules (~0.1 s), a cost the installed command does not pay.
+    Stale files cannot be read: Python checks each against its source's mtime and size."""
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "arie_cli"), quiet=1)
+
+
 def phases() -> None:
     """One in-process compile, timed per phase (what the wall time is spent on)."""
     code = (
@@ -48,6 +60,7 @@ def main() -> int:
     args = ap.parse_args()
     crank = ROOT / "parts" / "crankshaft"
     env = dict(os.environ, PYTHONPATH=str(ROOT))
+    precompile_checkout()
     times = []
     for i in range(args.runs):
         with tempfile.TemporaryDirectory() as out:

@@ -13,6 +13,10 @@ says "process start to files written"):
 4. one simulated crankshaft trial that inserts                           target <= 3.5 s wall
 5. with --table2: Table II, 2 tasks x 2 strategies x 50 trials, 2 workers target <= 3 min
 
+The checkout's bytecode is written first (``bench_compile.precompile_checkout``), as ``pip install
+.`` writes an installed copy's: with PYTHONDONTWRITEBYTECODE set, each run would otherwise
+recompile the package (~0.1 s) that no installed command recompiles.
+
 Prints a markdown table (figure, wall time, CPU time, target, met) and the load average before
 and after: wall times on a loaded 2-core machine are waiting times as much as work, so the CPU
 time (user + system of the measured process; of the workers too for Table II) is printed beside
@@ -96,6 +100,9 @@ def main() -> int:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--table2", action="store_true", help="also time Table II (several minutes)")
     args = ap.parse_args()
+    from bench_compile import precompile_checkout
+
+    precompile_checkout()               # the timed processes read bytecode, as installed ones do
     print(f"load average before: {_load()} ({os.cpu_count()} cores)")
     rows = []
     crank = ROOT / "parts" / "crankshaft"
