@@ -73,6 +73,46 @@ def test_smallest_by_argmin_after_the_finite_values_run_out():
     assert [set(got[:, j].tolist()) for j in range(2)] == [{0, 1, 2}] * 2
 
 
+def _smallest_by_argmin_before(masked: np.ndarray, n: int) -> np.ndarray:
+    """heightmap._smallest_by_argmin as it was before its passes ran on a transposed copy."""
+    work = masked.copy()
+    cols = np.arange(masked.shape[1])
+    out = np.empty((n, masked.shape[1]), dtype=np.intp)
+    for i in range(n):
+        k = np.argmin(work, axis=0)
+        if i:
+            taken = (out[:i] == k[None, :]).any(axis=0)
+            if taken.any():
+                tc = np.nonzero(taken)[0]
+                free = ~(np.arange(i + 1)[:, None, None] == out[None, :i, tc]).any(axis=1)
+                k[tc] = np.argmax(free, axis=0)
+        out[i] = k
+        if i + 1 < n:
+            work[k, cols] = np.inf
+    return out
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+def test_smallest_by_argmin_is_the_one_before(n):
+    """The transposed passes pick the same rows in the same order as the passes along axis 0
+    (ties, +inf runs, NaN and single rows included)."""
+    rng = np.random.default_rng(31)
+    cases = list(_cases())
+    ties = np.round(rng.random((48, 300)) * 4) / 4
+    ties[:, :40] = np.inf
+    ties[5:9, 50:60] = np.nan
+    cases += [ties, np.full((7, 3), np.inf), rng.random((256, 1)), rng.random((3, 500))]
+    for v in cases:
+        if n >= v.shape[0]:
+            continue
+        with np.errstate(invalid="ignore"):
+            masked = hm._local_minima(v)
+        before = masked.copy()
+        got = hm._smallest_by_argmin(masked, n)
+        assert np.array_equal(masked, before, equal_nan=True)          # the input is left as it was
+        assert np.array_equal(got, _smallest_by_argmin_before(masked, n))
+
+
 def _keyway(n: int = 90) -> np.ndarray:
     """A round bore of radius 6 with a 2 mm wide keyway out to x = 7.5 (CCW, non-convex)."""
     half = math.asin(1.0 / 6.0)

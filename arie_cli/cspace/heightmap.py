@@ -494,12 +494,15 @@ def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
     (which takes the first of equal values), each pass's row set to +inf for the next. Once a
     column's values left are all +inf, argmin may return a row already taken (set to +inf
     itself); the stable order goes on with the lowest row not taken, which is at most the
-    pass number. Rows come in pick order (callers use the set only)."""
-    work = masked.copy()
+    pass number. Rows come in pick order (callers use the set only).
+
+    The passes run on a transposed copy (a column a row): argmin along the last, contiguous
+    axis, where along the first numpy copies the array on every call (the same indices)."""
+    work = masked.T.copy()              # C order: each column of masked a contiguous row
     cols = np.arange(masked.shape[1])
     out = np.empty((n, masked.shape[1]), dtype=np.intp)
     for i in range(n):
-        k = np.argmin(work, axis=0)
+        k = np.argmin(work, axis=1)
         if i:
             taken = (out[:i] == k[None, :]).any(axis=0)
             if taken.any():
@@ -508,7 +511,7 @@ def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
                 k[tc] = np.argmax(free, axis=0)
         out[i] = k
         if i + 1 < n:
-            work[k, cols] = np.inf
+            work[cols, k] = np.inf
     return out
 
 
