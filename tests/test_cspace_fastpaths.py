@@ -73,6 +73,46 @@ def test_smallest_by_argmin_after_the_finite_values_run_out():
     assert [set(got[:, j].tolist()) for j in range(2)] == [{0, 1, 2}] * 2
 
 
+def _smallest_by_argmin_before(masked: np.ndarray, n: int) -> np.ndarray:
+    """heightmap._smallest_by_argmin as it was before its passes ran on a transposed copy."""
+    work = masked.copy()
+    cols = np.arange(masked.shape[1])
+    out = np.empty((n, masked.shape[1]), dtype=np.intp)
+    for i in range(n):
+        k = np.argmin(work, axis=0)
+        if i:
+            taken = (out[:i] == k[None, :]).any(axis=0)
+            if taken.any():
+                tc = np.nonzero(taken)[0]
+                free = ~(np.arange(i + 1)[:, None, None] == out[None, :i, tc]).any(axis=1)
+                k[tc] = np.argmax(free, axis=0)
+        out[i] = k
+        if i + 1 < n:
+            work[k, cols] = np.inf
+    return out
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+def test_smallest_by_argmin_is_the_one_before(n):
+    """The transposed passes pick the same rows in the same order as the passes along axis 0
+    (ties, +inf runs, NaN and single rows included)."""
+    rng = np.random.default_rng(31)
+    cases = list(_cases())
+    ties = np.round(rng.random((48, 300)) * 4) / 4
+    ties[:, :40] = np.inf
+    ties[5:9, 50:60] = np.nan
+    cases += [ties, np.full((7, 3), np.inf), rng.random((256, 1)), rng.random((3, 500))]
+    for v in cases:
+        if n >= v.shape[0]:
+            continue
+        with np.errstate(invalid="ignore"):
+            masked = hm._local_minima(v)
+        before = masked.copy()
+        got = hm._smallest_by_argmin(masked, n)
+        assert np.array_equal(masked, before, equal_nan=True)          # the input is left as it was
+        assert np.array_equal(got, _smallest_by_argmin_before(masked, n))
+
+
 def _keyway(n: int = 90) -> np.ndarray:
     """A round bore of radius 6 with a 2 mm wide keyway out to x = 7.5 (CCW, non-convex)."""
     half = math.asin(1.0 / 6.0)
@@ -225,3 +265,50 @@ def test_golden_min_is_the_textbook_section_search():
     width = (1.0 - -1.0) * GOLD ** (CSPACE_GOLDEN_ITERS + 1)
     got = hm._golden_min(q, np.array([-1.0]), np.array([1.0]), np.array([np.inf]))[0]
     assert 1.0 <= got <= 1.0 + width ** 2
+
+
+def test_wrap_unit_is_np_mod_one_bit_for_bit():
+    """exact.wrap_unit (s - floor(s)) against np.mod(s, 1.0) on random values near the curve
+    parameters, large and tiny ones, random bit patterns and the special values."""
+    rng = np.random.default_rng(21)
+    special = np.array([0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 1e-300, -1e-300, 5e-324, -5e-324,
+                        -1e-17, -1e-16, 1 - 2 ** -53, -(1 - 2 ** -53), 2.0 ** 52, -2.0 ** 52 - 0.5,
+                        2.0 ** 53, -2.0 ** 53, 2.0 ** 60, -2.0 ** 60, np.inf, -np.inf, np.nan])
+    bits = rng.integers(-2 ** 62, 2 ** 62, 200_000).view(np.float64)
+    for s in (rng.uniform(-3, 3, 500_000), rng.uniform(-1e-3, 1e-3, 100_000),
+              rng.standard_normal(100_000) * 1e6, bits, special, rng.uniform(-2, 2, (17, 4, 9))):
+        with np.errstate(invalid="ignore"):
+            want, got = np.mod(s, 1.0), ex.wrap_unit(s)
+        assert got.shape == want.shape
+        same = (got.view(np.int64) == want.view(np.int64)) | (np.isnan(got) & np.isnan(want))
+        assert same.all(), s[~same][:5]
+
+
+@pytest.mark.parametrize("part", ["crankshaft", "keyed_shaft", "triangle"])
+def test_coarse_heightmap_searches_both_candidates_as_one(part, parts_dir, monkeypatch):
+    """The coarse z* searches its two candidate brackets as the rows of one golden-section
+    search; searched one after the other (the second from the first's minimum, as before) the
+    height map is the same bit for bit -- and so is the fine one, which does not search them."""
+    from arie_cli.pipeline import load_pair
+
+    d = parts_dir / part
+    if not (d / "peg.step").exists():
+        pytest.skip("part library not built")
+    pair = load_pair(d / "peg.step", d / "hole.step")
+    xs, ys = np.linspace(-1.2, 1.1, 23), np.linspace(-0.9, 1.3, 19)
+    o = hm.Orientation("x", 9.0, 4.0, (0.3, -0.2, 0.4))
+    new = hm.heightmap(pair, o, xs, ys)
+    batched = hm._golden_min
+
+    def one_after_the_other(f, lo, hi, start):
+        if np.ndim(lo) == 1:                    # another caller's single search
+            return batched(f, lo, hi, start)
+        best = start
+        for r in range(lo.shape[0]):
+            best = batched(f, lo[r], hi[r], best)
+        return best[None, :]
+
+    monkeypatch.setattr(hm, "_golden_min", one_after_the_other)
+    old = hm.heightmap(pair, o, xs, ys)
+    assert np.isfinite(new).any()
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))

@@ -248,12 +248,13 @@ class Scene:
                                                              py[idx], pieces))
                 return v
             if not fine:
-                best = vals.min(axis=0)
-                for j in _candidates(vals, 2):
-                    lo = s[(j - 1) % len(s)] - (j == 0)
-                    hi = s[(j + 1) % len(s)] + (j == len(s) - 1)
-                    best = _golden_min(f, lo, hi, best)
-                res[a:a + step] = best
+                # both candidates' brackets searched in one pass (rows of (2, points) arrays:
+                # f is elementwise, so each search takes the same steps as alone, in half the
+                # calls); the minimum over both rows is the minimum of the two searches
+                j = np.stack(_candidates(vals, 2))
+                lo = s[(j - 1) % len(s)] - (j == 0)
+                hi = s[(j + 1) % len(s)] + (j == len(s) - 1)
+                res[a:a + step] = _golden_min(f, lo, hi, vals.min(axis=0)).min(axis=0)
             else:
                 res[a:a + step] = _zoom_min(f, s, vals, 4)
         out[live] = res
@@ -493,12 +494,15 @@ def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
     (which takes the first of equal values), each pass's row set to +inf for the next. Once a
     column's values left are all +inf, argmin may return a row already taken (set to +inf
     itself); the stable order goes on with the lowest row not taken, which is at most the
-    pass number. Rows come in pick order (callers use the set only)."""
-    work = masked.copy()
+    pass number. Rows come in pick order (callers use the set only).
+
+    The passes run on a transposed copy (a column a row): argmin along the last, contiguous
+    axis, where along the first numpy copies the array on every call (the same indices)."""
+    work = masked.T.copy()              # C order: each column of masked a contiguous row
     cols = np.arange(masked.shape[1])
     out = np.empty((n, masked.shape[1]), dtype=np.intp)
     for i in range(n):
-        k = np.argmin(work, axis=0)
+        k = np.argmin(work, axis=1)
         if i:
             taken = (out[:i] == k[None, :]).any(axis=0)
             if taken.any():
@@ -507,7 +511,7 @@ def _smallest_by_argmin(masked: np.ndarray, n: int) -> np.ndarray:
                 k[tc] = np.argmax(free, axis=0)
         out[i] = k
         if i + 1 < n:
-            work[k, cols] = np.inf
+            work[cols, k] = np.inf
     return out
 
 
