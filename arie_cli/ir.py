@@ -358,8 +358,11 @@ class YawProbe:
     ``bias_deg[i]`` plus the turn read. The probes are mirror
     images through the tilt plane (tilt +theta and -theta): the turn each finds is the peg's
     yaw error plus a term of the cross-tilt error with opposite signs, so their mean is the yaw
-    error alone. Every later commanded orientation is turned by that mean about the tool's Z
-    (a tool offset), so the peg keeps the mouth's yaw."""
+    error alone (``reading`` "mean"). ``reading`` "largest": the turn of the larger magnitude
+    is the yaw error instead (a V one of whose sides the cross-tilt leaves creeping: the probe
+    that met its steep side turned to the yaw, the other crept or stayed; cspace.yaw decides).
+    Every later commanded orientation is turned by that turn about the tool's Z (a tool
+    offset), so the peg keeps the mouth's yaw."""
 
     kind: ClassVar[str] = "yaw_probe"
     above: tuple[Pose, ...]
@@ -373,6 +376,11 @@ class YawProbe:
     dwell_s: float
     stage: int = 1
     remark: str = "yaw probe"
+    reading: Literal["mean", "largest"] = "mean"
+
+    def __post_init__(self):
+        if self.reading not in ("mean", "largest"):
+            raise ProgramError(f"yaw_probe: reading {self.reading!r} is not 'mean' or 'largest'")
 
 
 @dataclass(frozen=True)

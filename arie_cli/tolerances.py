@@ -174,6 +174,13 @@ YAW_SWEEP_STEP_DEG = 0.5         # yaw alignment sweep step
 # so the turn is slow: in simulation a 1.43 deg yaw error of the library square at 45 deg tilt
 # was 1.1 deg after the 1.2 s sweep and 0.07 deg after a 4 s hold.
 YAW_PROBE_DWELL_S = 4.0
+# A probe read as the larger of the two turns (cspace.yaw.probe_reading: one side of the V creeps):
+# the hold lets the steep side finish (about 2 deg/s in simulation, unseen cross_a) but not the
+# creep (0.1 deg/s there); cross_a 20/20 at 1 s, 19/20 at 2 s, the library cross 20/20 at both.
+YAW_PROBE_KNEE_DWELL_S = 1.0
+# the side of the V the cross-tilt turns the peg down creeps where its excess slope over friction
+# is below this fraction of the other side's (cross_a 0.17, the library cross about 0.1)
+YAW_PROBE_SLOW_RATIO = 0.5
 PUSH_OVERTRAVEL_MM = 1.0         # push target below the expected stable point (force via soft float)
 STOP_TOLERANCE_MM = 0.3          # expected stop height tolerance along Z_h
 

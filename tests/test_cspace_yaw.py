@@ -16,7 +16,8 @@ from arie_cli.cspace.exact import HoleModel, PegModel
 from arie_cli.cspace.heightmap import Orientation, Scene
 from arie_cli.cspace.plan import plan_insertion
 from arie_cli.cspace.testing import polygon_pair, polygon_section
-from arie_cli.cspace.yaw import mirror_symmetric, probe_bias_deg
+from arie_cli.cspace.testing import cross_pair
+from arie_cli.cspace.yaw import mirror_symmetric, probe_bias_deg, probe_reading, slow_side
 
 
 def test_mirror_symmetry_of_regular_polygons():
@@ -42,6 +43,44 @@ def test_probe_bias_from_the_slopes_of_the_v():
     assert b == pytest.approx(-want, abs=1e-12) and "steep side" in why
     assert probe_bias_deg(*_curve(0.1, 2.0), u, tilt, mu, lever)[0] == pytest.approx(want, abs=1e-12)
     assert probe_bias_deg(*_curve(0.5, 0.6), u, tilt, mu, lever)[0] is None
+
+
+def test_slow_side_of_a_shifted_v():
+    """From the turn 0 the depth rises at ``a`` to one side and falls at ``d`` to the other
+    (mm/rad): the descending and rising slopes are d and a, and the excess ratio is
+    (d - need) / (a - need); a V whose sides both rise from 0 does not turn the peg (1.0)."""
+    ys = np.linspace(-3.0, 3.0, 25)
+    need = 0.7
+    for a, d in ((2.6, 1.2), (2.0, 0.3), (1.5, 1.4)):
+        z = [a * math.radians(-y) if y < 0 else -d * math.radians(y) for y in ys]
+        desc, rise, ratio = slow_side(ys, z, 1.5, need)
+        assert desc == pytest.approx(d, rel=1e-12) and rise == pytest.approx(a, rel=1e-12)
+        assert ratio == pytest.approx((d - need) / (a - need), rel=1e-12)
+        # its mirror image (the fall on the other side) reads the same
+        assert slow_side(ys, z[::-1], 1.5, need)[2] == pytest.approx(ratio, rel=1e-12)
+    desc, rise, ratio = slow_side(ys, [2.0 * abs(math.radians(y)) for y in ys], 1.5, need)
+    assert (desc, ratio) == (0.0, 1.0) and rise == pytest.approx(2.0, rel=1e-12)
+    assert slow_side(ys, [-0.5 * math.radians(y) if y > 0 else 0.6 * math.radians(-y) for y in ys], 1.5,
+                     need)[2] == 0.0        # the rising side does not beat friction either
+
+
+def test_probe_reading_mean_for_a_square_largest_for_a_cross():
+    """The square's corner V keeps both sides steep under the worst cross-tilt (the whole V
+    shifts): the mean; the cross (two arms, each turning one side of the V) leaves the side the
+    cross-tilt turns the peg to creeping: the larger turn, after the short hold; probes with a
+    start turn keep the mean."""
+    from arie_cli.tolerances import YAW_PROBE_DWELL_S, YAW_PROBE_KNEE_DWELL_S
+
+    for pair, want, hold in ((polygon_pair(4, 6.0, 6.07, depth=15.0), "mean", YAW_PROBE_DWELL_S),
+                             (cross_pair(12.0, 4.0, 0.1), "largest", YAW_PROBE_KNEE_DWELL_S)):
+        plan = plan_insertion(pair)
+        assert plan.yaw_probes, plan.notes
+        main = plan.yaw_probes[-1]
+        got, h, why = probe_reading(pair, plan.tilt_axis, main.tilt_deg, plan.yaw_deg, main.stable_mm, 1.5, 0.1,
+                                    pair.peg.layers[0].section.radius_mm)
+        assert (got, h) == (want, hold), why
+        assert (plan.yaw_probe_reading, plan.yaw_probe_dwell_s) == (want, hold)
+    assert probe_reading(pair, plan.tilt_axis, main.tilt_deg, 0.0, main.stable_mm, 1.5, 0.1, 6.0, bias_deg=2.0)[0] == "mean"
 
 
 @dataclass(frozen=True)

@@ -86,6 +86,27 @@ def test_the_mirrored_probes_cancel_the_cross_tilt():
     assert r.verdict == "inserted", r.message
 
 
+def test_a_cross_reads_the_larger_turn(parts_dir):
+    """The library cross, tilted about a diagonal, with a cross-tilt (dw -1.49 deg) and a yaw
+    error (dr 0.98 deg) in the grip: the probe that starts on its V's steep side turns to the
+    yaw (within 0.1 deg), the other, on the side the cross-tilt leaves creeping, turns a fifth of
+    a degree the other way in its short hold; the analysis reads the larger turn, so the program
+    keeps minus the yaw error where the mean would keep less than half of it, and the trial
+    inserts (with the mean after 4 s it slipped off)."""
+    from arie_cli.pipeline import load_pair
+
+    pair = load_pair(parts_dir / "cross" / "peg.step", parts_dir / "cross" / "hole.step")
+    strat = strategy_for(pair)
+    probe = strat.steps_of(ir.YawProbe)[0]
+    assert probe.reading == "largest"
+    err = InitialError(dx_mm=-0.07, dy_mm=-0.05, dw_deg=-1.49, dr_deg=0.98)
+    r, turns, kept = _trial(strat, err)
+    assert kept == max(turns, key=abs)
+    assert kept + err.dr_deg == pytest.approx(0.0, abs=0.1), turns
+    assert abs(sum(turns) / 2 + err.dr_deg) > 0.3, turns
+    assert r.verdict == "inserted", r.message
+
+
 def test_soft_float_on_takes_hole_frame_axes_only():
     from arie_cli.errors import ProgramError
 

@@ -70,9 +70,18 @@ def _lines(prog: lw.LoweredProgram) -> list[TPLine]:
         elif isinstance(op, lw.KeepTurn):
             m = f"R[{op.reg_mean}]"
             add(f"{m}=R[{op.regs[0]}]")
-            for reg in op.regs[1:]:
-                add(f"{m}={m}+R[{reg}]")
-            add(f"{m}={m}/{len(op.regs)}")
+            if op.rule == "largest":
+                a, b = f"R[{op.reg_abs}]", f"R[{op.reg_abs2}]"
+                for reg in op.regs[1:]:
+                    add(f"{a}=(ABS[{m}])")
+                    add(f"{b}=(ABS[R[{reg}]])")
+                    add(f"IF ({b}>{a}) THEN")
+                    add(f"{m}=R[{reg}]")
+                    add("ENDIF")
+            else:
+                for reg in op.regs[1:]:
+                    add(f"{m}={m}+R[{reg}]")
+                add(f"{m}={m}/{len(op.regs)}")
             add(f"PR[{op.pr}]=LPOS")
             add(f"PR[{op.pr}]=PR[{op.pr}]-PR[{op.pr}]")
             add(f"PR[{op.pr},6]={m}")

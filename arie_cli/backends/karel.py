@@ -84,7 +84,8 @@ def _statements(prog: lw.LoweredProgram) -> tuple[list[KLine], bool]:
             add("-- TP reads the turn the soft float let the robot make; a passive compliance turns")
             add("-- the peg, not the robot, so this program has no turn to read")
         elif isinstance(op, lw.KeepTurn):
-            add("-- TP keeps the mean turn as a tool offset; here the nominal yaw is kept")
+            add(f"-- TP keeps the {'largest' if op.rule == 'largest' else 'mean'} turn as a tool offset; here the "
+                "nominal yaw is kept")
         elif isinstance(op, lw.FollowUp):
             add("-- TP: FOLLOW UP")
         elif isinstance(op, lw.SoftFloatEnd):

@@ -165,12 +165,16 @@ class ReadTurn:
 
 @dataclass(frozen=True)
 class KeepTurn:
-    """The mean of R[``regs``] into PR[``pr``] as a turn about the tool's Z (a tool offset that
-    every later motion carries)."""
+    """The mean of R[``regs``] (``rule`` "mean"), or the one of the largest magnitude ("largest",
+    R[``reg_abs``] and R[``reg_abs2``] scratch), into PR[``pr``] as a turn about the tool's Z (a
+    tool offset that every later motion carries)."""
 
     pr: int
     regs: tuple[int, ...]
     reg_mean: int
+    rule: str = "mean"
+    reg_abs: int = 0
+    reg_abs2: int = 0
 
 
 Op = (Remark | Frames | SetReg | Move | SkipCondition | SoftFloat | FollowUp | SoftFloatEnd | DepthCheck | BackOff
@@ -344,7 +348,10 @@ def lower(strategy: ir.Strategy, date: str | None = None) -> LoweredProgram:
                 ops.append(SoftFloatEnd())
                 ops.append(mv(point(ab), _speed(step.safe_speed_mm_s, cap), True))
             offset_pr = prs.take()
-            ops.append(KeepTurn(offset_pr, tuple(turn_regs), tmp_reg))
+            if step.reading == "largest":
+                ops.append(KeepTurn(offset_pr, tuple(turn_regs), tmp_reg, "largest", regs.take(), regs.take()))
+            else:
+                ops.append(KeepTurn(offset_pr, tuple(turn_regs), tmp_reg))
             continue
         if isinstance(step, ir.Approach):
             rem(step.remark or "approach")

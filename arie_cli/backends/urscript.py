@@ -223,8 +223,16 @@ class _Writer:
                     + (f" + {_num(math.radians(op.bias_deg))}" if op.bias_deg > 0 else
                        f" - {_num(-math.radians(op.bias_deg))}" if op.bias_deg < 0 else ""))
             elif isinstance(op, lw.KeepTurn):
-                mean = " + ".join(f"arie_t{r}" for r in op.regs)
-                add(f"arie_turn = p[0.0, 0.0, 0.0, 0.0, 0.0, ({mean}) / {len(op.regs)}]")
+                if op.rule == "largest":
+                    add(f"arie_keep = arie_t{op.regs[0]}")
+                    for r in op.regs[1:]:
+                        add(f"if norm(arie_t{r}) > norm(arie_keep):")
+                        add(f"arie_keep = arie_t{r}", 1)
+                        add("end")
+                    add("arie_turn = p[0.0, 0.0, 0.0, 0.0, 0.0, arie_keep]")
+                else:
+                    mean = " + ".join(f"arie_t{r}" for r in op.regs)
+                    add(f"arie_turn = p[0.0, 0.0, 0.0, 0.0, 0.0, ({mean}) / {len(op.regs)}]")
             elif isinstance(op, lw.FollowUp):
                 pass                     # force mode needs no follow-up: the command is the actual
             elif isinstance(op, lw.SoftFloatEnd):

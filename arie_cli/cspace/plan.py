@@ -20,7 +20,7 @@ from typing import Callable
 from arie_cli import ir
 from arie_cli.cspace.analysis import CSpaceResult, RegionEntry, analyze_region
 from arie_cli.cspace.tilt import fits
-from arie_cli.cspace.yaw import probe_bias_deg, probe_plan
+from arie_cli.cspace.yaw import probe_bias_deg, probe_plan, probe_reading
 from arie_cli.errors import GeometryError, InfeasibleError
 from arie_cli.features.model import PairFeatures, Section
 from arie_cli.options import DesignOptions
@@ -79,6 +79,8 @@ class InsertionPlan:
     subspace: str
     notes: tuple[str, ...]
     options: DesignOptions
+    yaw_probe_reading: str = "mean"     # how the probes' turns are read (cspace.yaw.probe_reading)
+    yaw_probe_dwell_s: float = 0.0      # each probe's hold; 0: no probe
 
 
 # --------------------------------------------------------------------------------------------
@@ -150,6 +152,13 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
                     probes, probe_why = probe_plan(pair, start.stable_point_mm, float(first.tilt_deg), axis,
                                                    approach_xy(start, result.uncertainty_mm), bias)
                     probe_why += "; " + bias_why
+    reading, hold = "mean", 0.0
+    if probes:
+        main = probes[-1]
+        reading, hold, read_why = probe_reading(pair, axis, main.tilt_deg, yaw, main.stable_mm, result.uncertainty_deg,
+                                                result.friction, float(pair.peg.layers[first.stage].section.radius_mm),
+                                                main.bias_deg)
+        probe_why += "; reading: " + read_why
     if probe_why:
         notes.append(probe_why)
     notes.append(f"rotate back: {rb.reason}")
@@ -186,7 +195,7 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         first_contact_z_mm=-float(lo[2]) + 1e-3, approach_xy_mm=aim,
         target_depth_mm=depth, seated=seated, stages=tuple(stages),
         subspace="R3 (x, y, z), orientation fixed" + ("; yaw in (theta_z, z)" if polygon else ""),
-        notes=tuple(notes), options=options)
+        notes=tuple(notes), options=options, yaw_probe_reading=reading, yaw_probe_dwell_s=hold)
 
 
 def _region_at(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float, friction: float) -> RegionEntry:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from arie_cli.features.model import PairFeatures, Section
 
 _SYM_TOL_MM = 1e-6      # outline vertices are exact to ~1e-9 mm (features); a mirror image within this is one
+_YAW_PROBE_XTOL_MM = 1e-4   # the descent's resolution for the probe-reading curve (mm)
 _AXIS_TOL_DEG = 5e-4    # half the last digit of an "h<deg>" tilt axis name (ir.tilt_axis_name: 1e-3 deg)
 
 
@@ -184,6 +185,95 @@ def probe_bias_deg(yaw_deg, z_mm, uncertainty_deg: float, tilt_deg: float, frict
     return b, what + f": start {b:+.2f} deg, on the steep side by u (1 + 1 / tan theta)"
 
 
+def slow_side(yaw_deg, z_mm, span_deg: float, need_mm_rad: float) -> tuple[float, float, float]:
+    """``(descending, rising, ratio)``: from the turn 0 of a depth-against-turn curve (``yaw_deg``,
+    ``z_mm``: deg, mm) the mean slope (mm/rad) over ``span_deg`` on the side the depth falls
+    (the way the push turns the peg) and on the other side (its magnitude), and the ratio of
+    their excesses over the friction bound ``need_mm_rad``, (descending - need) / (rising - need)
+    (1.0 for a V whose sides are alike, or where no side falls; <= 0 where the descending side does
+    not beat friction; 0.0 when the rising side does not).
+
+    The push turns the peg at a rate that grows with that excess (the torque F |dz/dyaw| less
+    the contacts' mu F lever): a small ratio is a side that creeps while the other turns fast."""
+    y = [float(v) for v in yaw_deg]
+    z = [float(v) for v in z_mm]
+    k0 = min(range(len(y)), key=lambda i: abs(y[i]))
+
+    def side(sign: int) -> float:
+        target = y[k0] + sign * float(span_deg)
+        j = min(range(len(y)), key=lambda i: abs(y[i] - target))
+        if j == k0 or (y[j] - y[k0]) * sign <= 0:
+            return 0.0
+        return (z[j] - z[k0]) / math.radians(abs(y[j] - y[k0]))
+
+    left, right = side(-1), side(+1)
+    desc, rise = (left, right) if left < right else (right, left)
+    if desc >= 0.0:
+        return 0.0, min(left, right), 1.0          # no side falls: the push does not turn the peg
+    desc, rise = -desc, abs(rise)
+    if rise <= need_mm_rad:
+        return desc, rise, 0.0
+    return desc, rise, (desc - need_mm_rad) / (rise - need_mm_rad)
+
+
+def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float, stable_xy_mm,
+                  uncertainty_deg: float, friction: float, lever_mm: float,
+                  bias_deg: float = 0.0) -> tuple[str, float, str]:
+    """How the two mirrored probes' turns are read: ``("mean" | "largest", hold_s, reason)``.
+
+    Probes given a start turn (``bias_deg``, :func:`probe_bias_deg`: a one-sided V, the
+    triangle's) start on the steep side by construction: the mean, the hold
+    ``YAW_PROBE_DWELL_S``. Otherwise:
+
+    The analysis' depth against the turn at the +theta probe's pose with the worst cross-tilt
+    error in the grip (u (|cos| + |sin|) about the horizontal axis square to the tilt axis,
+    errors drawn per axis within +-u) and no yaw error. Where both sides of that V beat the
+    friction bound alike (the convex square's corner: the cross-tilt shifts the whole V, by about
+    dp / tan(theta)), the mean of the mirrored probes is the yaw error (the shift changes sign
+    with the mirror): ``"mean"``, the hold ``YAW_PROBE_DWELL_S``. Where the side the cross-tilt
+    makes the peg descend is much less steep than the other (its excess over friction below
+    ``YAW_PROBE_SLOW_RATIO`` of the other's: a non-convex pair whose two arms each turn one side
+    of the V, one arm lifted), a probe started there creeps away from the yaw (or stays), slowly
+    and for as long as it is held, while the mirrored probe starts on its steep side and turns
+    fast to the V's knee, which stays at the yaw whatever the cross-tilt: the turn of the larger
+    magnitude is the yaw error, read after the short hold ``YAW_PROBE_KNEE_DWELL_S`` that lets a
+    steep side finish but not a creep (unseen cross_a, mean after 4 s: 10/20; largest after 1 s:
+    20/20; the creep there is 0.1 deg/s against about 2 deg/s down the steep side)."""
+    import numpy as np
+
+    from arie_cli.cspace.exact import HoleModel, PegModel
+    from arie_cli.cspace.heightmap import Orientation, Scene
+    from arie_cli.cspace.region import descend
+    from arie_cli.ir import tilt_axis_deg
+    from arie_cli.tolerances import YAW_PROBE_DWELL_S, YAW_PROBE_KNEE_DWELL_S, YAW_PROBE_SLOW_RATIO
+
+    if bias_deg != 0.0:
+        return "mean", YAW_PROBE_DWELL_S, ("the probes start turned onto the V's steep side: the mean of the two "
+                                           "turns is the yaw error")
+    u = float(uncertainty_deg)
+    phi = math.radians(tilt_axis_deg(axis) + 90.0 - float(yaw_deg))   # the cross axis in the peg frame
+    c = u * (abs(math.cos(phi)) + abs(math.sin(phi)))
+    err = (c * math.cos(phi), c * math.sin(phi), 0.0)
+    hole, peg = HoleModel.from_features(pair.hole), PegModel.from_features(pair.peg)
+    start = np.array([float(v) for v in stable_xy_mm[:2]])
+    n = 6
+    turns = [u * k / n for k in range(-n, n + 1)]
+    zs = []
+    for t in turns:
+        sc = Scene(hole, peg, Orientation(axis, float(tilt_deg), float(yaw_deg) + t, err))
+        zs.append(float(descend(sc, start, 0.0, xtol=_YAW_PROBE_XTOL_MM)[1]))
+    need = float(friction) * float(lever_mm)
+    desc, rise, ratio = slow_side(turns, zs, u, need)
+    what = (f"with a cross-tilt of {c:.2f} deg in the grip the probe's V falls {desc:.2f} mm/rad on the side the "
+            f"peg turns to and rises {rise:.2f} mm/rad on the other (friction bound mu x circumradius "
+            f"{need:.2f} mm/rad; excess ratio {ratio:.2f})")
+    if not all(math.isfinite(v) for v in zs) or ratio >= YAW_PROBE_SLOW_RATIO:
+        return "mean", YAW_PROBE_DWELL_S, what + ": the mean of the two turns is the yaw error"
+    return "largest", YAW_PROBE_KNEE_DWELL_S, (
+        what + f": below {YAW_PROBE_SLOW_RATIO:g}, that side creeps; the turn of the larger magnitude (the probe "
+        f"that met its steep side, which ends at the yaw) is the yaw error, read after {YAW_PROBE_KNEE_DWELL_S:g} s")
+
+
 def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
                approach_xy_mm, bias_deg: float = 0.0) -> tuple[tuple[Probe, ...], str]:
     """The two mirrored probes of a polygon peg in a polygon bore, from the first stage's stable
@@ -213,4 +303,5 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     return (mirrored, main), reason
 
 
-__all__ = ["Probe", "half_turn_symmetric", "mirror_lines_deg", "mirror_symmetric", "probe_plan"]
+__all__ = ["Probe", "half_turn_symmetric", "mirror_lines_deg", "mirror_symmetric", "probe_plan", "probe_reading",
+           "slow_side"]

@@ -321,8 +321,9 @@ class Executor:
     def _yaw_probe(self, step: ir.YawProbe) -> None:
         """Each probe: to ``above`` (free space), soft float with the twist free, push, hold
         ``dwell_s``, read the turn the robot made about the tool's Z (the twist the contact gave,
-        relative to the command), float off, back to ``above``; then keep the probes' mean turn
-        (a tool offset about Z, R_cmd @ Rz(kept) @ R_err for every later command)."""
+        relative to the command), float off, back to ``above``; then keep the probes' mean turn,
+        or the one of the larger magnitude (``reading`` "largest"), as a tool offset about Z
+        (R_cmd @ Rz(kept) @ R_err for every later command)."""
         if self.wrist.floating != (False, False) or self.wrist.twist_free:
             raise ProgramError("the simulator runs a yaw probe only with soft float off before it")
         turns = []
@@ -339,7 +340,7 @@ class Executor:
             self.wrist.set_float(False, False)
             self.wrist.hold_z()
             self.teleport(above)
-        self.kept_twist_deg += sum(turns) / len(turns)
+        self.kept_twist_deg += max(turns, key=abs) if step.reading == "largest" else sum(turns) / len(turns)
         self.probe_turns_deg = tuple(turns)
 
     def _dwell(self, seconds: float) -> None:

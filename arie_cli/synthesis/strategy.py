@@ -67,8 +67,8 @@ def synthesize(pair: PairFeatures, plan: InsertionPlan, cell: ir.Cell | None = N
         exp = tuple(ir.Pose.from_tilt(*pr.stable_mm, axis, pr.tilt_deg, yaw + pr.bias_deg) for pr in plan.yaw_probes)
         steps.append(ir.YawProbe(over, tuple(_down(e, hold) for e in exp), exp,
                                  tuple(pr.bias_deg for pr in plan.yaw_probes), cell.softfloat_yaw_condition,
-                                 push_v, safe_v, force, tol.YAW_PROBE_DWELL_S, stage=1,
-                                 remark=f"yaw probe at +-{tilt:.1f} deg"))
+                                 push_v, safe_v, force, plan.yaw_probe_dwell_s or tol.YAW_PROBE_DWELL_S, stage=1,
+                                 remark=f"yaw probe at +-{tilt:.1f} deg", reading=plan.yaw_probe_reading))
         steps.append(ir.SlowDown(eps, safe_v, safe_v, cell.safe_distance_mm, stage=1,
                                  remark="back above the push, yaw kept"))
     steps.append(ir.SoftFloatOn(("x", "y", "z"), cell.softfloat_condition, stage=1, remark="soft float on"))
