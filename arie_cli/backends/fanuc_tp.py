@@ -73,9 +73,11 @@ def _lines(prog: lw.LoweredProgram) -> list[TPLine]:
             if op.rule == "largest":
                 a, b = f"R[{op.reg_abs}]", f"R[{op.reg_abs2}]"
                 for reg in op.regs[1:]:
+                    # |R[reg]| - |m| against 0: the block IF with a literal, as the J6 wrap above
                     add(f"{a}=(ABS[{m}])")
                     add(f"{b}=(ABS[R[{reg}]])")
-                    add(f"IF ({b}>{a}) THEN")
+                    add(f"{b}={b}-{a}")
+                    add(f"IF ({b}>0) THEN")
                     add(f"{m}=R[{reg}]")
                     add("ENDIF")
             else:
