@@ -113,3 +113,35 @@ def test_soft_float_on_takes_hole_frame_axes_only():
     assert ir.SoftFloatOn(("x", "y", "z"), 1).floating_axes == ("x", "y", "z")
     with pytest.raises(ProgramError, match="yaw_probe"):
         ir.SoftFloatOn(("x", "y", "rz"), 1)
+
+
+
+@pytest.fixture(scope="module")
+def small_triangle():
+    """A 6.00 triangle in a 6.07 bore (sides), its corner on X_h: a mirror image of itself through
+    the tilt plane (y -> -y), so its two probes are mirror images of each other -- in a 25 mm
+    block turned 17 deg to it (as the unseen STEP pair whose probes showed this), which changes
+    the hole's convex pieces away from the mouth but nothing the peg touches."""
+    from arie_cli.cspace.testing import make_pair, polygon_section
+
+    a = math.radians(-17.0)
+    block = tuple((12.5 * (math.cos(a) * x - math.sin(a) * y), 12.5 * (math.sin(a) * x + math.cos(a) * y))
+                  for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)))
+    pair = make_pair([polygon_section(3, 6.0 / math.sqrt(3.0))], [25.0], [polygon_section(3, 6.07 / math.sqrt(3.0))],
+                     [15.0], through=False, top_outline=block)
+    return ir.Strategy.from_json(strategy_for(pair).to_json())
+
+
+@pytest.mark.xfail(strict=True, reason="known simulator defect (issue 10, session 7): at the trial's 50 solver "
+                   "iterations Bullet is short of converged in the probe's creep near the friction bound, and "
+                   "the mirrored probes read -0.001 / -1.375 deg; with the probes at 400 iterations 1.318 / -1.481")
+def test_the_mirrored_probes_read_opposite_turns_under_a_cross_tilt(small_triangle):
+    """The mirror through the tilt plane maps (theta, dw, dp, dr) to (-theta, -dw, dp, -dr): with a
+    pure cross-tilt error dp the second probe is the mirror image of the first (the analysis' z*
+    at the two probe poses agrees to 1e-4 mm), and must read the opposite turn."""
+    probe = next(s for s in small_triangle.steps if isinstance(s, ir.YawProbe))
+    assert probe.bias_deg[0] == -probe.bias_deg[1] != 0.0       # started on the steep sides, mirrored
+    ex = Executor(small_triangle, SimSettings(friction=0.1), InitialError(dp_deg=1.3))
+    ex.run()
+    a, b = ex.probe_turns_deg
+    assert abs(a + b) < 0.25, (a, b)                             # opposite, to a quarter of a degree
