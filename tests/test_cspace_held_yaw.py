@@ -116,3 +116,34 @@ def test_a_pair_mirrored_through_the_lean_holds_zero_untested_and_is_symmetric()
     a = np.array(plus.stable_points_mm)
     b = np.array(minus.stable_points_mm) * np.array([-1.0, 1.0, 1.0])
     assert a.shape == b.shape and np.abs(a - b).max() < 2e-6
+
+
+def test_a_chamfered_mouth_moves_the_v_but_the_program_returns_to_the_stage_yaw():
+    """A 0.3 mm chamfer puts the minimum of a triangle's depth against yaw a degree off its
+    aligned yaw (the tilted corner sinks deeper turned); the probes find that minimum and keep
+    the turn that removes the grip's error, and the push and the rotate-back go back to the
+    first stage's own yaw -- where the analysis' rotate-back is and the peg fits upright (within
+    0.33 deg here: 60 - acos(r_bore / R_peg)), not where the V is lowest. (Unseen STEP pairs of
+    these proportions: 15/20 and 14/20 holding the V's minimum, 20/20 and 18/20 now.)"""
+    from arie_cli.cspace.tilt import fits
+
+    pair = polygon_pair(3, 9.0 / math.sqrt(3.0), 9.09 / math.sqrt(3.0), chamfer=(0.3, 0.3))
+    res = analyze_region(pair)
+    plan = plan_from_result(pair, res, DesignOptions())
+    v = next(e for e in res.arie if e.subspace == ("theta_z", "z"))
+    first = res.stage_entries()[0]
+    assert first.yaw_deg == 0.0 and abs(v.yaw_deg) >= 0.5         # the V's minimum is off the stage's yaw
+    assert plan.yaw_probes and plan.yaw_deg == v.yaw_deg           # the probes turn to the V's minimum
+    held = plan.yaw_after_probes_deg
+    assert held == pytest.approx(first.yaw_deg + res.held_yaw.aim_deg, abs=1e-12)
+    peg, bore = pair.peg.layers[0].section, pair.hole.layers[0].section
+    assert fits(peg, bore, 0.0, plan.tilt_axis, math.radians(held))
+    assert not fits(peg, bore, 0.0, plan.tilt_axis, math.radians(plan.yaw_deg))
+    prog = synthesize(pair, plan)
+    probe = next(st for st in prog.steps if isinstance(st, YawProbe))
+    push = next(st for st in prog.steps if isinstance(st, Push))
+    s = plan.stages[0].stable
+    want = Pose.from_tilt(s.x_mm, s.y_mm, s.z_mm, plan.tilt_axis, plan.tilt_deg, held)
+    assert push.target.r_deg == pytest.approx(want.r_deg, abs=1e-9)
+    ref = Pose.from_tilt(0.0, 0.0, 0.0, plan.tilt_axis, plan.tilt_deg, plan.yaw_deg + probe.bias_deg[-1])
+    assert probe.expected[-1].r_deg == pytest.approx(ref.r_deg, abs=1e-9)

@@ -279,7 +279,7 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
         if (bore.kind != "round" and len(chosen) == 1 and rb.steps > 0 and e2.exists
                 and pair.peg.layers[chosen[0][0].stage].section.kind != "round"):
             say("rotate-back: the residual yaws it inserts from")
-            held = _held_yaw(setup, chosen[0][0], float(e2.yaw_deg), rb, stages[-1])
+            held = _held_yaw(setup, chosen[0][0], float(chosen[0][0].yaw_deg), rb, stages[-1])
     else:
         rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
     return CSpaceResult(tilt_deg=float(found.tilt_deg), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
@@ -771,7 +771,8 @@ def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, la
     of passing residuals through 0 and the program holds its middle (0 for a symmetric band:
     the square's is {0} -- every residual sticks in the rigid test -- and keeps yaw 0). The
     middle is tested again with the full region test; if it fails there, the passing sample
-    nearest it (toward 0 on a tie). ``y0``: the yaw stage's minimum, the yaw the probes find."""
+    nearest it (toward 0 on a tie). ``y0``: the first stage's own yaw (its rotate-back's and
+    the upright fit's), which the program returns to after the probes."""
     from arie_cli.cspace.yaw import mirror_symmetric
     from arie_cli.ir import tilt_axis_deg, tilt_axis_name
 

@@ -169,11 +169,14 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
     held = result.held_yaw if probes else None
     hold_yaw = yaw
     if held is not None:
-        # the residual yaw the probes leave is aimed into the middle of the rotate-back's band
-        # (cspace.analysis._held_yaw): the first stage's push and rotate-back at that yaw
+        # The probes turn the peg to the V's minimum (``yaw``) and keep the turn that removes the
+        # grip's yaw error; the push and the rotate-back then go back to the first stage's own
+        # yaw (the one the analysis' rotate-back and the upright fit are at: a chamfered mouth
+        # can put the V's minimum a degree off it), aimed into the middle of the rotate-back's
+        # band of residual yaws (cspace.analysis._held_yaw).
         notes.append(f"held yaw: {held.reason}")
+        hold_yaw = float(first.yaw_deg) + held.aim_deg
         if held.aim_deg != 0.0:
-            hold_yaw = yaw + held.aim_deg
             rb = held.rotate_back
             result = replace(result, rotate_back=rb)
             entries = [held.entry] + entries[1:]
