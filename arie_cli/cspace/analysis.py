@@ -139,7 +139,7 @@ class YawCurve:
 
 @dataclass(frozen=True)
 class HeldYaw:
-    """The yaw held after the yaw probes, relative to the yaw stage's minimum (deg): the middle
+    """The yaw held after the yaw probes, relative to the first stage's own yaw (deg): the middle
     of the band of residual yaws from which the rotate-back still inserts (:func:`_held_yaw`)."""
 
     aim_deg: float
@@ -789,7 +789,7 @@ def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, la
                        f"the pair is its own mirror image through the vertical plane of the lean (the line at "
                        f"{tilt_axis_deg(lean):.3f} deg), which keeps the tilt and turns a residual yaw into its "
                        "opposite: the rotate-back inserts from a band of residual yaws symmetric about 0, and "
-                       "the yaw stage's minimum is held (not tested)")
+                       "the first stage's yaw is held (not tested)")
 
     def fit(y: float) -> bool:
         return fits(peg_sec, setup.bore, 0.0, axis, math.radians(y0 + y))
@@ -848,19 +848,19 @@ def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, la
             f"{tried or 'none tested'}; it inserts over [{band[0]:+.3f}, {band[1]:+.3f}] deg")
     if mid == 0.0:
         return HeldYaw(0.0, band, fit_deg, tuple(samples),
-                       head + ", whose middle is 0: the yaw stage's minimum is held")
+                       head + ", whose middle is 0: the first stage's yaw is held")
     full = inserts(mid, coarse=False)
     aim = mid
     if full is None:
         aim = min(passing, key=lambda y: (abs(y - mid), abs(y)))
         full = inserts(aim, coarse=False) if aim != 0.0 else None
-    why = (head + f": after the probes the peg is held at {aim:+.3f} deg from the yaw stage's minimum, "
+    why = (head + f": after the probes the peg is held at {aim:+.3f} deg from the first stage's yaw, "
            + ("the band's middle" if aim == mid else
               f"the passing residual nearest the band's middle ({mid:+.3f} deg does not insert)"))
     if full is None:
         return HeldYaw(0.0, band, fit_deg, tuple(samples),
-                       head + f"; the full region test at {aim:+.3f} deg finds no insertion: the yaw "
-                       "stage's minimum is held")
+                       head + f"; the full region test at {aim:+.3f} deg finds no insertion: the first "
+                       "stage's yaw is held")
     return HeldYaw(aim, band, fit_deg, tuple(samples), why, full[0], full[1])
 
 
