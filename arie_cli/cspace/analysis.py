@@ -767,8 +767,8 @@ def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, la
     orientation rigid and the plan's own step count, from the first stage's stable point at
     the residuals +-k T/4 (k = 1..3; T each way the largest turn at which the peg fits the bore
     upright, at most the yaw uncertainty; at T itself there is no room), outward from 0 until
-    one fails; the band is the run
-    of passing residuals through 0 and the program holds its middle (0 for a symmetric band:
+    one fails; the band is the run of passing residuals through 0 and the program holds its
+    middle (0 for a symmetric band:
     the square's is {0} -- every residual sticks in the rigid test -- and keeps yaw 0). The
     middle is tested again with the full region test; if it fails there, the passing sample
     nearest it (toward 0 on a tie). ``y0``: the first stage's own yaw (its rotate-back's and
@@ -859,8 +859,9 @@ def _held_yaw(setup: "_Setup", first: RegionEntry, y0: float, rb: RotateBack, la
               f"the passing residual nearest the band's middle ({mid:+.3f} deg does not insert)"))
     if full is None:
         return HeldYaw(0.0, band, fit_deg, tuple(samples),
-                       head + f"; the full region test at {aim:+.3f} deg finds no insertion: the first "
-                       "stage's yaw is held")
+                       head + (f"; the full region test at {aim:+.3f} deg finds no insertion" if aim != 0.0 else
+                               f"; {mid:+.3f} deg does not insert in the full region test and no passing "
+                               "residual is nearer it than 0") + ": the first stage's yaw is held")
     return HeldYaw(aim, band, fit_deg, tuple(samples), why, full[0], full[1])
 
 

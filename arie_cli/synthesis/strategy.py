@@ -67,7 +67,7 @@ def synthesize(pair: PairFeatures, plan: InsertionPlan, cell: ir.Cell | None = N
         exp = tuple(ir.Pose.from_tilt(*pr.stable_mm, axis, pr.tilt_deg, yaw + pr.bias_deg) for pr in plan.yaw_probes)
         steps.append(ir.YawProbe(over, tuple(_down(e, hold) for e in exp), exp,
                                  tuple(pr.bias_deg for pr in plan.yaw_probes), cell.softfloat_yaw_condition,
-                                 push_v, safe_v, force, plan.yaw_probe_dwell_s or tol.YAW_PROBE_DWELL_S, stage=1,
+                                 push_v, safe_v, force, plan.yaw_probe_dwell_s, stage=1,
                                  remark=f"yaw probe at +-{tilt:.1f} deg", reading=plan.yaw_probe_reading))
         # the yaw the probes found, turned by the analysis' held yaw (cspace.analysis._held_yaw)
         held = plan.yaw_after_probes_deg
