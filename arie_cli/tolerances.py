@@ -81,6 +81,14 @@ SIM_TIME_STEP_S = 2e-3
 # trial 0 sank 24.9 um and trial 3 went invalid (25 um). Bullet's solverResidualThreshold
 # (an early end of the iterations) saved nothing measurable until it changed the results (1.0).
 SIM_SOLVER_ITERATIONS = 50
+# The yaw probes' pushes and holds run at more iterations (issue 10, session 8): the probe's turn is
+# a creep close to the friction bound (a triangle's V side falls 0.52 mm/rad against mu x
+# circumradius 0.35), where the solver at 50 is short of converged and two probes that are exact
+# mirror images read different turns (6.00 in 6.07 triangle, dp +1.3 deg: 1.381 / 0.003 deg at
+# 50, 1.401 / -0.656 at 100, 1.489 / -1.315 at 400; the test: tests/test_sim_yaw.py, the block
+# turned 17 deg). Seed 2017, 20 trials: unseen tri6r 16 -> 20, tri8b 18 -> 20, every other probe
+# pair within a trial of before. The whole trial at 400 costs 2.4x the CPU; the probes alone less.
+SIM_PROBE_SOLVER_ITERATIONS = 400
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)
 # Bullet's contact breaking threshold (setPhysicsEngineParameter). Bullet multiplies it by each
@@ -175,9 +183,12 @@ YAW_SWEEP_STEP_DEG = 0.5         # yaw alignment sweep step
 # was 1.1 deg after the 1.2 s sweep and 0.07 deg after a 4 s hold.
 YAW_PROBE_DWELL_S = 4.0
 # A probe read as the larger of the two turns (cspace.yaw.probe_reading: one side of the V creeps):
-# the hold lets the steep side finish (about 2 deg/s in simulation, unseen cross_a) but not the
-# creep (0.1 deg/s there); cross_a 20/20 at 1 s, 19/20 at 2 s, the library cross 20/20 at both.
-YAW_PROBE_KNEE_DWELL_S = 1.0
+# the hold lets the steep side finish but not the creep. Measured with the probes' solver
+# converged (SIM_PROBE_SOLVER_ITERATIONS, which slows the steep side: the library cross's trial 8
+# turned -0.34 / -0.49 / -0.80 deg after 1 / 2 / 4 s): seed 2017, 20 trials, the library cross
+# 19 / 20 / 20 at 1 / 2 / 4 s, unseen cross_a, cross_d, cross_e 20 at 2 and 4 s; seed 7 the same
+# at 2 and 4 s (18, 20, 19, 19); a cross held at 25 deg (unseen cross_c) 20 at 2 s, 12 at 4 s.
+YAW_PROBE_KNEE_DWELL_S = 2.0
 # the side of the V the cross-tilt turns the peg down creeps where its excess slope over friction
 # is below this fraction of the other side's (cross_a 0.17, the library cross about 0.1)
 YAW_PROBE_SLOW_RATIO = 0.5

@@ -88,11 +88,12 @@ def test_the_mirrored_probes_cancel_the_cross_tilt():
 
 def test_a_cross_reads_the_larger_turn(parts_dir):
     """The library cross, tilted about a diagonal, with a cross-tilt (dw -1.49 deg) and a yaw
-    error (dr 0.98 deg) in the grip: the probe that starts on its V's steep side turns to the
-    yaw (within 0.1 deg), the other, on the side the cross-tilt leaves creeping, turns a fifth of
-    a degree the other way in its short hold; the analysis reads the larger turn, so the program
-    keeps minus the yaw error where the mean would keep less than half of it, and the trial
-    inserts (with the mean after 4 s it slipped off)."""
+    error (dr 0.98 deg) in the grip: the probe that starts on its V's steep side turns toward the
+    yaw, the other, on the side the cross-tilt leaves creeping, hardly turns in the hold; the
+    analysis reads the larger turn, so the program keeps half the yaw error or more where the mean
+    would keep a fifth of it, and the trial inserts. (With the probes' solver converged the steep
+    side is slower than at 50 iterations: -0.34 / -0.49 / -0.80 deg after 1 / 2 / 4 s; at 50 it
+    was -0.97 after 1 s.)"""
     from arie_cli.pipeline import load_pair
 
     pair = load_pair(parts_dir / "cross" / "peg.step", parts_dir / "cross" / "hole.step")
@@ -102,8 +103,9 @@ def test_a_cross_reads_the_larger_turn(parts_dir):
     err = InitialError(dx_mm=-0.07, dy_mm=-0.05, dw_deg=-1.49, dr_deg=0.98)
     r, turns, kept = _trial(strat, err)
     assert kept == max(turns, key=abs)
-    assert kept + err.dr_deg == pytest.approx(0.0, abs=0.1), turns
-    assert abs(sum(turns) / 2 + err.dr_deg) > 0.3, turns
+    mean = sum(turns) / len(turns)
+    assert -kept >= 0.45 * err.dr_deg, turns                     # at least about half of the error, right sign
+    assert abs(mean) < 0.25 * err.dr_deg, turns                  # the mean would keep less than a quarter
     assert r.verdict == "inserted", r.message
 
 
@@ -132,13 +134,12 @@ def small_triangle():
     return ir.Strategy.from_json(strategy_for(pair).to_json())
 
 
-@pytest.mark.xfail(strict=True, reason="known simulator defect (issue 10, session 7): at the trial's 50 solver "
-                   "iterations Bullet is short of converged in the probe's creep near the friction bound, and "
-                   "the mirrored probes read -0.001 / -1.375 deg; with the probes at 400 iterations 1.318 / -1.481")
 def test_the_mirrored_probes_read_opposite_turns_under_a_cross_tilt(small_triangle):
     """The mirror through the tilt plane maps (theta, dw, dp, dr) to (-theta, -dw, dp, -dr): with a
     pure cross-tilt error dp the second probe is the mirror image of the first (the analysis' z*
-    at the two probe poses agrees to 1e-4 mm), and must read the opposite turn."""
+    at the two probe poses agrees to 1e-4 mm), and must read the opposite turn. At the trial's 50
+    solver iterations Bullet is short of converged in the probe's creep near the friction bound
+    and read -0.001 / -1.375 deg (session 7); the probes run at SIM_PROBE_SOLVER_ITERATIONS."""
     probe = next(s for s in small_triangle.steps if isinstance(s, ir.YawProbe))
     assert probe.bias_deg[0] == -probe.bias_deg[1] != 0.0       # started on the steep sides, mirrored
     ex = Executor(small_triangle, SimSettings(friction=0.1), InitialError(dp_deg=1.3))

@@ -237,8 +237,8 @@ def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float
     and for as long as it is held, while the mirrored probe starts on its steep side and turns
     fast to the V's knee, which stays at the yaw whatever the cross-tilt: the turn of the larger
     magnitude is the yaw error, read after the short hold ``YAW_PROBE_KNEE_DWELL_S`` that lets a
-    steep side finish but not a creep (unseen cross_a, mean after 4 s: 10/20; largest after 1 s:
-    20/20; the creep there is 0.1 deg/s against about 2 deg/s down the steep side)."""
+    steep side finish but not a creep (unseen cross_a, mean after 4 s: 10/20; largest after 2 s:
+    20/20; measured in the simulator with the probes' solver converged, see tolerances)."""
     import numpy as np
 
     from arie_cli.cspace.exact import HoleModel, PegModel

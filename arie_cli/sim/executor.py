@@ -327,6 +327,9 @@ class Executor:
         if self.wrist.floating != (False, False) or self.wrist.twist_free:
             raise ProgramError("the simulator runs a yaw probe only with soft float off before it")
         turns = []
+        n_probe = self.settings.probe_solver_iterations
+        if n_probe is not None:
+            self.p.setPhysicsEngineParameter(numSolverIterations=n_probe, physicsClientId=self.scene.cid)
         for above, target, expected, bias in zip(step.above, step.targets, step.expected, step.bias_deg):
             self.teleport(above)
             self.wrist.set_float(True, True)
@@ -340,6 +343,9 @@ class Executor:
             self.wrist.set_float(False, False)
             self.wrist.hold_z()
             self.teleport(above)
+        if n_probe is not None:
+            self.p.setPhysicsEngineParameter(numSolverIterations=self.settings.solver_iterations,
+                                             physicsClientId=self.scene.cid)
         self.kept_twist_deg += max(turns, key=abs) if step.reading == "largest" else sum(turns) / len(turns)
         self.probe_turns_deg = tuple(turns)
 

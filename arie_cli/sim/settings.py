@@ -23,6 +23,8 @@ class SimSettings:
 
     time_step_s: float = TIME_STEP_S
     solver_iterations: int = tol.SIM_SOLVER_ITERATIONS
+    # the yaw probes' pushes and holds (None: solver_iterations); see tolerances
+    probe_solver_iterations: int | None = tol.SIM_PROBE_SOLVER_ITERATIONS
     solver: str = tol.SIM_SOLVER                 # "pgs" (Bullet's iterative default); "dantzig"
     global_cfm: float = tol.SIM_GLOBAL_CFM
     # Bore polygon resolution of the scene (None: cspace's choice for the pair's clearance)
