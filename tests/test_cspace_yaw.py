@@ -285,3 +285,54 @@ def test_a_cross_pairs_depth_against_yaw_follows_its_own_basin_and_is_its_mirror
     for y, z_minus in pairs:
         assert curve[round(y, 9)] == pytest.approx(z_minus, abs=2e-5), y
         assert curve[round(y, 9)] > curve[0.0] + 1e-4, y
+
+
+@pytest.fixture(scope="module")
+def long_arm_cross():
+    """A cross whose arms are long against their width (16 x 5 in 16.16 x 5.16, as the unseen
+    pair cross_c): tilted 19.2 deg about the diagonal its R^3 region is an ARIE, but depth against
+    yaw descends only within +-0.25 deg before a shelf."""
+    return cross_pair(16.0, 5.0, 0.16)
+
+
+def test_the_tilt_is_raised_where_the_yaw_region_is_no_arie(long_arm_cross):
+    """Algorithm 1 for the yaw: at the chosen tilt the (theta_z, z) region does not cover the yaw
+    uncertainty, so the same axis at the next larger tilt (24.0 deg = 1.25 x 19.2) is tried; there
+    both regions are ARIEs and the plan's stage, yaw entry and probes are the raised ones. Every
+    region tried stays in arie[] (the 19.2 deg R^3 ARIE too)."""
+    from arie_cli.cspace.analysis import _larger_tilts
+
+    r = analyze_region(long_arm_cross)
+    low = [e for e in r.arie if e.tilt_axis == r.tilt_axis and e.tilt_deg < r.tilt_deg]
+    assert [e.subspace for e in low] == [("x", "y", "z"), ("theta_z", "z")]
+    assert low[0].exists and not low[1].exists and "does not cover" in low[1].reason
+    assert r.tilt_deg == pytest.approx(_larger_tilts(low[0].tilt_deg, r.min_tilt_deg)[0], abs=1e-12)
+    assert r.tilt_deg == pytest.approx(1.25 * low[0].tilt_deg, abs=1e-9)
+    assert "raised to 24.00 deg by Algorithm 1 because the (theta_z, z) region at 19.20 deg" in r.tilt_reason
+    first, yaw = r.stage_entries()[0], r.yaw_entry()
+    assert first.tilt_deg == yaw.tilt_deg == r.tilt_deg and first.exists and yaw.exists
+    lo, hi = yaw.yaw_capture_deg
+    assert lo <= -1.5 and hi >= 1.5
+    plan = plan_insertion(long_arm_cross)
+    assert plan.tilt_deg == r.tilt_deg and len(plan.yaw_probes) == 2
+    assert {abs(p.tilt_deg) for p in plan.yaw_probes} == {r.tilt_deg}
+
+
+def test_a_raise_that_finds_no_yaw_arie_keeps_the_stage(long_arm_cross, monkeypatch):
+    """Where no larger tilt gives a (theta_z, z) ARIE, the stage stays at its tilt: its own R^3
+    and yaw entries are the plan's (not the later ones tried), and the plan has no probe."""
+    from arie_cli.cspace import analysis
+
+    monkeypatch.setattr(analysis, "_larger_tilts", lambda t, m: [t + 0.05])
+    r = analyze_region(long_arm_cross)
+    assert r.tilt_deg == pytest.approx(19.199244, abs=1e-6) and "raised" not in r.tilt_reason
+    tried = [e for e in r.arie if e.tilt_deg > r.tilt_deg]
+    assert [e.subspace for e in tried] == [("x", "y", "z"), ("theta_z", "z")] and tried[0].exists
+    assert not tried[1].exists
+    assert r.stage_entries()[0].tilt_deg == r.tilt_deg and r.yaw_entry().tilt_deg == r.tilt_deg
+    from arie_cli.cspace.plan import plan_from_result
+    from arie_cli.options import DesignOptions
+
+    plan = plan_from_result(long_arm_cross, r, DesignOptions())
+    assert plan.tilt_deg == r.tilt_deg and not plan.yaw_probes
+    assert any("no yaw probe" in n and "does not cover" in n for n in plan.notes)

@@ -18,6 +18,10 @@ aligned peg descends to and the starts are a disc of O_p inside its basin
 (``region.test_region(capture="basin")``); the (theta_z, z) entry counts only at a yaw where
 the peg fits the bore upright. Where none is an ARIE, ``plan`` names every region and the
 largest position error one of them covers.
+
+The (theta_z, z) region of a polygon bore is taken at the first stage's orientation; where it is
+no ARIE and the mirrored yaw probes suit the pair, the same axis at the larger tilts is tried
+for both regions (:func:`_raise_for_yaw`) and the first tilt with both replaces the stage.
 """
 
 from __future__ import annotations
@@ -181,14 +185,24 @@ class CSpaceResult:
         return all(any(e.exists and e.stage == s and e.subspace == ("x", "y", "z")
                        for e in self.arie) for s in stages)
 
+    def _chosen(self, e: RegionEntry) -> bool:
+        return e.tilt_axis == self.tilt_axis and float(e.tilt_deg) == float(self.tilt_deg)
+
     def stage_entries(self) -> list[RegionEntry]:
-        """The R^3 entry that is the ARIE of each stage (in order)."""
+        """The R^3 entry that is the ARIE of each stage (in order): the first one found for it,
+        or where a stage has several (Algorithm 1 tried larger tilts for the yaw,
+        _raise_for_yaw), the one at the chosen tilt."""
         out = []
         for s in sorted({e.stage for e in self.arie}):
             ok = [e for e in self.arie if e.stage == s and e.exists and e.subspace == ("x", "y", "z")]
             if ok:
-                out.append(ok[0])
+                out.append(next((e for e in ok if self._chosen(e)), ok[0]) if len(ok) > 1 else ok[0])
         return out
+
+    def yaw_entry(self) -> RegionEntry | None:
+        """The (theta_z, z) entry at the chosen tilt (the first stage's; see stage_entries)."""
+        got = [e for e in self.arie if e.subspace == ("theta_z", "z")]
+        return next((e for e in got if self._chosen(e)), got[0]) if len(got) > 1 else (got[0] if got else None)
 
     def to_json(self) -> dict:
         return {"tilt_deg": _r(self.tilt_deg), "min_tilt_deg": _r(self.min_tilt_deg),
@@ -266,11 +280,19 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
     chosen = found.chosen
     yaw_curve = None
     held = None
+    tilt0, reason0 = found.tilt_deg, found.tilt_reason
     if bore.kind != "round" and chosen:
         say("(theta_z, z): depth against yaw")
         e2, yaw_curve = _yaw_subspace(chosen[0][1], friction, uncertainty_deg, pair, clock, setup.tests,
                                       setup.capture)
         entries.append(e2)
+        if not e2.exists and len(chosen) == 1 and tilt_deg is None:
+            raised = _raise_for_yaw(setup, chosen[0][0], e2, float(found.min_tilt_deg), entries)
+            if raised is not None:
+                chosen, (e2, yaw_curve) = [raised[0]], raised[1]
+                tilt0 = float(raised[0][0].tilt_deg)
+                reason0 = (f"{found.tilt_reason}; raised to {tilt0:.2f} deg by Algorithm 1 because the "
+                           f"(theta_z, z) region at {found.tilt_deg:.2f} deg is not an ARIE ({raised[2]})")
     if chosen:
         say("rotate-back schedule")
         last = chosen[-1]
@@ -282,9 +304,9 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
             held = _held_yaw(setup, chosen[0][0], float(chosen[0][0].yaw_deg), rb, stages[-1])
     else:
         rb = RotateBack(0, 0.0, (), (), None, "no ARIE at the chosen tilt: no rotate-back")
-    return CSpaceResult(tilt_deg=float(found.tilt_deg), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
+    return CSpaceResult(tilt_deg=float(tilt0), tilt_axis=chosen[0][0].tilt_axis if chosen else tilt_axis,
                         yaw_deg=float(chosen[0][0].yaw_deg) if chosen else 0.0,
-                        min_tilt_deg=float(found.min_tilt_deg), tilt_reason=found.tilt_reason,
+                        min_tilt_deg=float(found.min_tilt_deg), tilt_reason=reason0,
                         friction=float(friction), uncertainty_deg=float(uncertainty_deg),
                         uncertainty_mm=float(uncertainty_mm), arie=tuple(entries),
                         rotate_back=rb, yaw_curve=yaw_curve, held_yaw=held)
@@ -452,13 +474,22 @@ def _candidates(t: float, axis: str, min_tilt: float, try_other_axis: bool,
                 yield Orientation(name, t, 0.0)
     if not larger_tilts:
         return
-    seen = {round(t, 6)}
+    for tt in _larger_tilts(t, min_tilt):
+        yield Orientation(axis, tt, 0.0)
+
+
+def _larger_tilts(t: float, min_tilt: float) -> list[float]:
+    """The larger tilts Algorithm 1 tries after ``t`` (deg), in order: for a tilt too small to
+    hold a three-point contact or a sticking push (R^3), and for a (theta_z, z) region that is no
+    ARIE at ``t`` (:func:`_raise_for_yaw`)."""
+    out, seen = [], {round(t, 6)}
     for f in (1.25, 1.5, 2.0, 3.0):
         tt = min(max(t * f, min_tilt + 2.0 * f), _MAX_TILT_TRY_DEG)
         if round(tt, 6) in seen:
             continue
         seen.add(round(tt, 6))
-        yield Orientation(axis, tt, 0.0)
+        out.append(tt)
+    return out
 
 
 def yaw_period_deg(section) -> float:
@@ -609,6 +640,45 @@ def _back_project(e: RegionEntry, scene: Scene, prev: RegionEntry, friction: flo
     return RegionEntry(**{**e.__dict__, "exists": False,
                           "reason": f"stage {prev.stage}'s stable point ({px:.3f}, {py:.3f}) mm "
                           "lies outside this stage's basin (back-projection fails)"})
+
+
+def _raise_for_yaw(setup: "_Setup", first: RegionEntry, e2: RegionEntry, min_tilt: float,
+                   entries: list) -> tuple[tuple[RegionEntry, Scene], tuple[RegionEntry, "YawCurve"], str] | None:
+    """Algorithm 1 for the yaw: the first stage's R^3 region at ``first``'s tilt is an ARIE but
+    its (theta_z, z) region ``e2`` is not, so the yaw error would stay (no probe). Where mirrored
+    probes could be planned about that axis (:func:`arie_cli.cspace.yaw.probes_possible`), the
+    same axis and yaw at the larger tilts (:func:`_larger_tilts`): the first whose R^3 region is
+    an ARIE over the orientation uncertainty (as the stage's search asks) and whose (theta_z, z)
+    region is one too replaces the stage (((entry, scene), (yaw entry, curve), why the first
+    tilt was not kept)); every region tried is appended to ``entries``. None: none is, the
+    stage stays as it was. (Unseen cross_c, 16/5 in 16.16/5.16: at 19.2 deg its V descends only
+    within +-0.25 deg before a shelf; at 24.0 deg it descends over the +-15 deg window.)"""
+    from arie_cli.cspace.yaw import probes_possible
+
+    o0 = Orientation(first.tilt_axis, float(first.tilt_deg), float(first.yaw_deg))
+    if not probes_possible(setup.pair, o0.tilt_axis):
+        return None
+    pair, stage = setup.pair, first.stage
+    for tt in _larger_tilts(o0.tilt_deg, min_tilt):
+        o = Orientation(o0.tilt_axis, tt, o0.yaw_deg)
+        setup.say(f"stage {stage}: R^3 region at tilt {tt:.2f} deg about {o.tilt_axis} (for the yaw)")
+        setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {tt:.2f} deg about {o.tilt_axis}")
+        scene = Scene(setup.hole, setup.peg, o)
+        e = _entry(_region_test(setup.tests, scene, setup.friction, stage, capture=setup.capture), o, stage)
+        if e.exists:
+            e = _covers(e, setup.uncertainty_mm) if not pair.convex else e
+            if e.exists:
+                e = _covers(_robust(setup, e, stage), setup.uncertainty_mm)
+        entries.append(e)
+        if not e.exists:
+            continue
+        setup.say(f"(theta_z, z): depth against yaw at tilt {tt:.2f} deg")
+        y2, curve = _yaw_subspace(scene, setup.friction, setup.uncertainty_deg, pair, setup.clock, setup.tests,
+                                  setup.capture)
+        entries.append(y2)
+        if y2.exists:
+            return (e, scene), (y2, curve), e2.reason
+    return None
 
 
 def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatures, clock: _Clock,

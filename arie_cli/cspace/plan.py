@@ -26,7 +26,6 @@ from arie_cli.features.model import PairFeatures, Section
 from arie_cli.options import DesignOptions
 
 R3 = ("x", "y", "z")
-YAW = ("theta_z", "z")
 
 
 @dataclass(frozen=True)
@@ -123,7 +122,7 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         raise InfeasibleError(f"no strategy: stage {first.stage + 1}: the analysis gave no capture region", src)
     axis = result.tilt_axis
     polygon = pair.peg.layers[0].section.kind != "round"
-    yaw_entry = next((e for e in result.arie if e.subspace == YAW), None)
+    yaw_entry = result.yaw_entry()
     yaw = float(yaw_entry.yaw_deg) if (yaw_entry is not None and yaw_entry.exists) else float(result.yaw_deg)
     depth, seated = target_depth(pair, axis, yaw)
     notes = [f"tilt: {result.tilt_reason}"]

@@ -274,6 +274,16 @@ def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float
         f"that met its steep side, which ends at the yaw) is the yaw error, read after {YAW_PROBE_KNEE_DWELL_S:g} s")
 
 
+def probes_possible(pair: PairFeatures, axis: str) -> bool:
+    """Mirrored yaw probes can be planned for a tilt about ``axis``: a polygon peg in a polygon
+    bore, each its own mirror image through the tilt plane (:func:`probe_plan` decides with it;
+    the analysis asks it before it looks for a tilt whose (theta_z, z) region is an ARIE)."""
+    peg, bore = pair.peg.layers[0].section, (pair.hole.layers[0].section if pair.hole.layers else pair.hole.section)
+    if peg.kind == "round" or bore.kind == "round":
+        return False
+    return mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)
+
+
 def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
                approach_xy_mm, bias_deg: float = 0.0) -> tuple[tuple[Probe, ...], str]:
     """The two mirrored probes of a polygon peg in a polygon bore, from the first stage's stable
@@ -283,7 +293,7 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
     if peg.kind == "round" or bore.kind == "round":
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
     convex = peg.kind == "convex_polygon" and bore.kind == "convex_polygon"
-    if not (mirror_symmetric(peg, axis) and mirror_symmetric(bore, axis)):
+    if not probes_possible(pair, axis):
         if not convex:
             return (), (f"no yaw probe: for this non-convex pair {_symmetry_words(peg, bore, axis)}, so the "
                         "mirrored probe would not cancel the cross-tilt term; its yaw error is not removed")
@@ -304,4 +314,4 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
 
 
 __all__ = ["Probe", "half_turn_symmetric", "mirror_lines_deg", "mirror_symmetric", "probe_plan", "probe_reading",
-           "slow_side"]
+           "probes_possible", "slow_side"]
