@@ -25,6 +25,10 @@ class GeometryError(ArieError):
     """Not watertight, no hole found, ambiguous bodies, peg larger than hole ..."""
 
 
+class UnsupportedError(GeometryError):
+    """A feature of the pair the analysis does not model (it names the feature)."""
+
+
 class InfeasibleError(ArieError):
     """The analysis found no strategy (no ARIE in any subspace tried)."""
 

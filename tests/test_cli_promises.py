@@ -396,3 +396,22 @@ def test_no_numpy_runtime_warning_on_stderr():
     r = run("analyze", ROOT / "parts" / "input_shaft" / "pair.stl", "--tilt", "1", timeout=600)
     assert r.returncode == 0, r.stderr
     assert "RuntimeWarning" not in r.stderr and r.stderr == "", r.stderr
+
+
+def test_a_chamfered_non_convex_bore_is_named_as_unsupported(tmp_path):
+    """The analysis does not model a mouth chamfer on a non-convex bore (the bevels' ridges at
+    the re-entrant corners): one line naming the hole file and the feature, exit 2 (not the
+    'no ARIE subspace' of an analysed pair), no output folder."""
+    from arie_cli.cad.library import LibraryPart, part_files
+    from arie_cli.cad.shapes import Box, Chamfer, HolePart, Peg, Prism, cross
+
+    part = LibraryPart("cross_ch", "cross 12/3 in 12.08/3.08, 0.2 mm chamfer", "", Peg((Prism(cross(12.0, 3.0), 30.0),)),
+                       HolePart(Box(30.0, 30.0, 20.0), (Prism(cross(12.08, 3.08), 15.0),), through=False,
+                                mouth_chamfer=Chamfer(0.2, 0.2)))
+    for rel, data in part_files(part).items():
+        (tmp_path / Path(rel).name).write_bytes(data)
+    out = tmp_path / "out"
+    r = run("compile", tmp_path / "peg.step", tmp_path / "hole.step", "-o", out)
+    line = one_line_error(r, str(tmp_path / "hole.step"), "mouth chamfer of a non-convex bore", code=2)
+    assert "no ARIE subspace" not in line
+    assert not out.exists()

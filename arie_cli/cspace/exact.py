@@ -33,7 +33,7 @@ from functools import cached_property
 
 import numpy as np
 
-from arie_cli.errors import GeometryError
+from arie_cli.errors import GeometryError, UnsupportedError
 from arie_cli.features.model import HoleFeatures, PegFeatures, Section
 from arie_cli.cspace.pieces import is_convex, offset_convex, signed_area, convex_partition
 
@@ -173,7 +173,12 @@ class Curve:
         if self.poly is None:
             return Curve(self.center, self.radius + w, None)
         if not is_convex(self.poly):
-            raise GeometryError("a chamfer on a non-convex bore is not supported")
+            # a mitred offset of a non-convex outline is easy; the chamfer's bevels then meet in
+            # slanted ridges at the re-entrant corners, and the kernel has no term for a hole
+            # edge that is not at one height (z* would miss those contacts)
+            raise UnsupportedError("the mouth chamfer of a non-convex bore is not modelled by the analysis "
+                                   "(its bevels meet in slanted ridges at the re-entrant corners, which the "
+                                   "contact kernel has no term for): no strategy for this pair")
         return Curve(self.center, None, offset_convex(self.poly, w))
 
     @property
@@ -291,7 +296,10 @@ class HoleModel:
         faces: list[Face] = []
         c0 = curves_k[0]
         if ch and ch.width_mm > 0 and ch.depth_mm > 0:
-            mouth = c0.offset(ch.width_mm)
+            try:
+                mouth = c0.offset(ch.width_mm)
+            except UnsupportedError as e:
+                raise UnsupportedError(e.problem, hole.source or None) from None
             curves += [(mouth, 0.0), (c0, -ch.depth_mm)]
             faces.append(Face(0.0, None, mouth))
             faces.append(Face(0.0, chamfer_of=c0, chamfer_w=ch.width_mm, chamfer_d=ch.depth_mm))

@@ -21,7 +21,7 @@ from arie_cli import ir
 from arie_cli.cspace.analysis import CSpaceResult, RegionEntry, analyze_region
 from arie_cli.cspace.tilt import fits
 from arie_cli.cspace.yaw import probe_bias_deg, probe_plan, probe_reading
-from arie_cli.errors import GeometryError, InfeasibleError
+from arie_cli.errors import GeometryError, InfeasibleError, UnsupportedError
 from arie_cli.features.model import PairFeatures, Section
 from arie_cli.options import DesignOptions
 
@@ -100,7 +100,7 @@ def plan_insertion(pair: PairFeatures, options: DesignOptions | None = None, *,
                                 friction=opts.friction, uncertainty_deg=opts.uncertainty_deg,
                                 uncertainty_mm=opts.uncertainty_mm, progress=progress)
     except GeometryError as e:
-        if pair.convex:
+        if pair.convex or isinstance(e, UnsupportedError):
             raise
         raise InfeasibleError(f"no strategy: {nonconvex_region(pair)} is non-convex and the analysis "
                               f"found no ARIE subspace for it ({e.problem})", e.path) from e
