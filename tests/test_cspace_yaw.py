@@ -336,3 +336,23 @@ def test_a_raise_that_finds_no_yaw_arie_keeps_the_stage(long_arm_cross, monkeypa
     plan = plan_from_result(long_arm_cross, r, DesignOptions())
     assert plan.tilt_deg == r.tilt_deg and not plan.yaw_probes
     assert any("no yaw probe" in n and "does not cover" in n for n in plan.notes)
+
+
+def test_weakest_rise_finds_a_reversal_the_mean_slope_hides():
+    """A V (2 mm/rad each side) whose upper side jumps up by 0.1 mm at +0.3 deg and then falls at
+    1 mm/rad: the mean slope over 1.5 deg rises steeply, but walking out from the minimum the
+    weakest local slope is -1 mm/rad (the interval beside the lowest sample left out)."""
+    from arie_cli.cspace.yaw import weakest_rise
+
+    ys = [0.25 * k for k in range(-6, 7)]
+
+    def z(y):
+        r = math.radians(abs(y))
+        if y <= 0.3:
+            return 2.0 * r
+        return 2.0 * math.radians(0.3) + 0.1 - 1.0 * math.radians(y - 0.3)
+    lo, hi = weakest_rise(ys, [z(y) for y in ys])
+    assert lo == pytest.approx(2.0, rel=1e-9) and hi == pytest.approx(-1.0, rel=1e-9)
+    # the plain V keeps rising both ways; one sample beside the lowest leaves no interval: inf
+    assert weakest_rise(ys, [2.0 * math.radians(abs(y)) for y in ys]) == pytest.approx((2.0, 2.0), rel=1e-9)
+    assert weakest_rise([0.0, 0.25, 0.5], [0.0, 0.1, 0.2])[0] == math.inf

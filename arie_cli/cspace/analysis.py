@@ -687,9 +687,15 @@ def _yaw_subspace(scene: Scene, friction: float, unc_deg: float, pair: PairFeatu
     exists where that curve has a strict minimum whose descending range covers the yaw
     uncertainty."""
     o = scene.orientation
+    # The sweep's window is one corner pitch of the outline with the most corners (360 / n: a
+    # regular polygon's period, but for a non-convex outline less than its period -- the cross's
+    # 30 deg against 90 -- and that is meant): the sweep looks for the V the stage's contact
+    # makes, not for the outline's other aligned yaws; a wider window at CSPACE_YAW_SAMPLES would
+    # resolve that V more coarsely. The period itself is yaw_period_deg's (the held yaw, the
+    # polygon-in-round yaw scan).
     n = max([s.vertices or 0 for s in (pair.peg.layers[0].section, pair.hole.section)] + [1])
-    period = 360.0 / n if n >= 3 else 360.0
-    yaws = np.linspace(-period / 2, period / 2, CSPACE_YAW_SAMPLES)
+    window = 360.0 / n if n >= 3 else 360.0
+    yaws = np.linspace(-window / 2, window / 2, CSPACE_YAW_SAMPLES)
     depth: dict[float, tuple[float, bool, np.ndarray | None, Scene]] = {}   # yaw -> (z, fine, O_p xy, scene)
     # A non-convex pair (capture "basin"): the peg turns where the stage's push left it, so the
     # depth at each yaw is where it descends to from the stage's stable point. The lowest z*

@@ -216,6 +216,26 @@ def slow_side(yaw_deg, z_mm, span_deg: float, need_mm_rad: float) -> tuple[float
     return desc, rise, (desc - need_mm_rad) / (rise - need_mm_rad)
 
 
+def weakest_rise(yaw_deg, z_mm) -> tuple[float, float]:
+    """The smallest local slope (mm/rad) of each side of a depth-against-turn curve, walking
+    outward from its lowest sample (below the minimum, above it): the interval beside the lowest
+    sample is left out (it may hold the true minimum between two samples, where the slope is
+    anything from 0 up). inf for a side with no such interval. A side whose weakest slope does
+    not beat the friction bound has a shelf or a reversal: a probe started beyond it does not turn
+    back to the minimum (unseen cross_h: under the cross-tilt one side rises 0.32, jumps, then falls
+    at -1.07 mm/rad -- the mean slope over the span, 24.6, hides it)."""
+    y = [float(v) for v in yaw_deg]
+    z = [float(v) for v in z_mm]
+    k = min(range(len(z)), key=lambda i: z[i])
+
+    def side(step: int) -> float:
+        idx = list(range(k, -1, -1)) if step < 0 else list(range(k, len(y)))
+        slopes = [(z[b] - z[a]) / math.radians(abs(y[b] - y[a])) for a, b in zip(idx[:-1], idx[1:])]
+        return min(slopes[1:]) if len(slopes) > 1 else math.inf
+
+    return side(-1), side(+1)
+
+
 def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float, stable_xy_mm,
                   uncertainty_deg: float, friction: float, lever_mm: float,
                   bias_deg: float = 0.0) -> tuple[str, float, str]:
@@ -238,7 +258,9 @@ def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float
     fast to the V's knee, which stays at the yaw whatever the cross-tilt: the turn of the larger
     magnitude is the yaw error, read after the short hold ``YAW_PROBE_KNEE_DWELL_S`` that lets a
     steep side finish but not a creep (unseen cross_a, mean after 4 s: 10/20; largest after 2 s:
-    20/20; measured in the simulator with the probes' solver converged, see tolerances)."""
+    20/20; measured in the simulator with the probes' solver converged, see tolerances). The same
+    reading where a side of that V has a shelf or a reversal (:func:`weakest_rise` not above the
+    friction bound) whatever the mean slopes say (unseen cross_h: mean 13/20, largest 18/20)."""
     import numpy as np
 
     from arie_cli.cspace.exact import HoleModel, PegModel
@@ -267,11 +289,19 @@ def probe_reading(pair: PairFeatures, axis: str, tilt_deg: float, yaw_deg: float
     what = (f"with a cross-tilt of {c:.2f} deg in the grip the probe's V falls {desc:.2f} mm/rad on the side the "
             f"peg turns to and rises {rise:.2f} mm/rad on the other (friction bound mu x circumradius "
             f"{need:.2f} mm/rad; excess ratio {ratio:.2f})")
-    if not all(math.isfinite(v) for v in zs) or ratio >= YAW_PROBE_SLOW_RATIO:
+    if not all(math.isfinite(v) for v in zs):
         return "mean", YAW_PROBE_DWELL_S, what + ": the mean of the two turns is the yaw error"
-    return "largest", YAW_PROBE_KNEE_DWELL_S, (
-        what + f": below {YAW_PROBE_SLOW_RATIO:g}, that side creeps; the turn of the larger magnitude (the probe "
-        f"that met its steep side, which ends at the yaw) is the yaw error, read after {YAW_PROBE_KNEE_DWELL_S:g} s")
+    weak = min(weakest_rise(turns, zs))
+    larger = (f"the turn of the larger magnitude (the probe that met its steep side, which ends at the yaw) is "
+              f"the yaw error, read after {YAW_PROBE_KNEE_DWELL_S:g} s")
+    if ratio < YAW_PROBE_SLOW_RATIO:
+        return "largest", YAW_PROBE_KNEE_DWELL_S, (
+            what + f": below {YAW_PROBE_SLOW_RATIO:g}, that side creeps; " + larger)
+    if weak <= need:
+        return "largest", YAW_PROBE_KNEE_DWELL_S, (
+            what + f"; but one side of that V does not keep rising from its minimum (a local slope of {weak:.2f} "
+            f"mm/rad, not above the friction bound): a probe started beyond it does not turn back; " + larger)
+    return "mean", YAW_PROBE_DWELL_S, what + ": the mean of the two turns is the yaw error"
 
 
 def probes_possible(pair: PairFeatures, axis: str) -> bool:
@@ -314,4 +344,4 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
 
 
 __all__ = ["Probe", "half_turn_symmetric", "mirror_lines_deg", "mirror_symmetric", "probe_plan", "probe_reading",
-           "probes_possible", "slow_side"]
+           "probes_possible", "slow_side", "weakest_rise"]
