@@ -136,6 +136,7 @@ class Executor:
         self.max_time_s = max(settings.max_time_s, 2.0 * nominal_duration_s(strategy) + 5.0)
         self.stall_ref: tuple[float, float] | None = None   # (t, z) of the last progress
         self._last_commanded: ir.Pose | None = None   # the program's last commanded pose
+        self._target_axis: tuple | None = None        # (wrist.target_wpr, its axis_of) of the last turn
         self.current_step: ir.Step | None = None      # the step running (where a trial stops)
         self.pen_tol_mm = settings.penetration_tol_mm if settings.penetration_tol_mm is not None \
             else max(tol.SIM_PENETRATION_TOL_MM, tol.SIM_TRIAL_PENETRATION_FRACTION * pair.clearance_mm / 2.0)
@@ -368,24 +369,34 @@ class Executor:
         jammed 1.7 mm off the axis. The move leaves out what would push the peg into a contact
         (:meth:`_carry_along_contacts`)."""
         h = self.scene.grip_height_mm
-        old_axis = axis_of(*self.wrist.target_wpr)
+        wrist = self.wrist
+        memo = self._target_axis
+        # the previous turn's new axis is this one's old (the same tuple object: set below)
+        old_axis = memo[1] if memo is not None and memo[0] is wrist.target_wpr else axis_of(*wrist.target_wpr)
         new_axis = axis_of(*wpr)
         d = [h * (n - o) for n, o in zip(new_axis, old_axis)]
-        self.wrist.set_orientation(wpr)
-        dx = d[0] if self.wrist.floating[0] else 0.0
-        dy = d[1] if self.wrist.floating[1] else 0.0
+        wrist.set_orientation(wpr)
+        self._target_axis = (wrist.target_wpr, new_axis)
+        fx, fy = wrist.floating
+        dx = d[0] if fx else 0.0
+        dy = d[1] if fy else 0.0
         if dx or dy:
             dx, dy = self._carry_along_contacts(dx, dy)
-        for j, dj in ((0, dx), (1, dy)):
-            if self.wrist.floating[j]:
-                q = self.p.getJointState(self.scene.wrist, j, physicsClientId=self.scene.cid)
-                self.p.resetJointState(self.scene.wrist, j, q[0] + dj, q[1], physicsClientId=self.scene.cid)
-            else:
-                self.wrist.target_grip[j] += d[j]
-        if self.wrist.z_mode == "velocity":
-            self.wrist.z_ref += d[2]
+        if fx or fy:
+            p, body, cid = self.p, self.scene.wrist, self.scene.cid
+            qs = p.getJointStates(body, (0, 1), physicsClientId=cid)   # x, y: resetting one leaves the other
+            if fx:
+                p.resetJointState(body, 0, qs[0][0] + dx, qs[0][1], physicsClientId=cid)
+            if fy:
+                p.resetJointState(body, 1, qs[1][0] + dy, qs[1][1], physicsClientId=cid)
+        if not fx:
+            wrist.target_grip[0] += d[0]
+        if not fy:
+            wrist.target_grip[1] += d[1]
+        if wrist.z_mode == "velocity":
+            wrist.z_ref += d[2]
         else:
-            self.wrist.target_grip[2] += d[2]
+            wrist.target_grip[2] += d[2]
 
     def _carry_along_contacts(self, dx: float, dy: float) -> tuple[float, float]:
         """The carried displacement (mm, hole frame x and y) without its components into the

@@ -51,7 +51,8 @@ def shrink_convex(vertices: np.ndarray, margin_mm: float) -> np.ndarray:
     if slack.min() <= 0.0:
         raise GeometryError(f"convex piece thinner than twice the collision margin ({margin_mm} mm)")
     pts = HalfspaceIntersection(eq, centre).intersections
-    return ConvexHull(pts).points[ConvexHull(pts).vertices]
+    hull = ConvexHull(pts)                                      # once (Qhull is deterministic)
+    return hull.points[hull.vertices]
 
 
 def pieces_obj_text(pieces: list[np.ndarray]) -> str:

@@ -90,7 +90,7 @@ def gantry_jacobian(rz: float, ry: float) -> np.ndarray:
 def rotation_vector(rot: np.ndarray) -> np.ndarray:
     """The axis times the angle (rad) of a rotation matrix (angles below 180 deg)."""
     v = 0.5 * np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
-    s = float(np.linalg.norm(v))                     # sin(angle)
+    s = math.sqrt(float(v.dot(v)))                   # sin(angle) (np.linalg.norm's own sum, less overhead)
     c = 0.5 * (float(np.trace(rot)) - 1.0)           # cos(angle)
     if s < 1e-12:
         return v
@@ -108,7 +108,7 @@ def grip_torque(held: np.ndarray, angles, rates, kp: float, kd: float, cap: floa
     actual = rot_wpr(math.degrees(rx), math.degrees(ry), math.degrees(rz))
     omega = jac @ np.asarray(rates, dtype=float)
     tau = kp * rotation_vector(held @ actual.T) - kd * omega
-    n = float(np.linalg.norm(tau))
+    n = math.sqrt(float(tau.dot(tau)))
     if n > cap:
         tau *= cap / n
     return jac.T @ tau
@@ -151,6 +151,13 @@ class Wrist:
         self.z_ref = 0.0
         self.push_n = 0.0             # the z servo's last downward force, N
         self._motors: list[tuple | None] = [None] * 6   # each joint's solver motor as last set
+        self._target_rot: tuple | None = None           # (target_wpr, rot_wpr of it) as last computed
+        # per-step constants of apply() (world units)
+        dt = s.time_step_s
+        self._float_damping = tol.SIM_FLOAT_DAMPING_N_S_MM * FORCE_SCALE
+        self._weight = scene.moving_mass_kg * GRAVITY_MM_S2
+        self._z_gains = servo_gains(scene.moving_mass_kg, dt)
+        self._r_end = max([c[0] for c in scene.geom.cylinders] + [0.0])
 
     # -- kinematics -------------------------------------------------------------------------
     def grip_of(self, op_mm, wpr_deg) -> np.ndarray:
@@ -203,7 +210,12 @@ class Wrist:
     def held_rotation(self) -> np.ndarray:
         """The orientation the servo holds: the command, but with the twist free its turn about the
         peg axis replaced by the peg's own (swing-twist split: only the axis is held)."""
-        rt = rot_wpr(*self.target_wpr)
+        memo = self._target_rot
+        if memo is not None and memo[0] is self.target_wpr:    # the same command as last time
+            rt = memo[1]
+        else:
+            rt = rot_wpr(*self.target_wpr)
+            self._target_rot = (self.target_wpr, rt)
         if not self.twist_free:
             return rt
         return rt @ rot_z(math.radians(self.twist_lag_deg()))
@@ -254,7 +266,7 @@ class Wrist:
 
     def apply(self) -> None:
         p, b, cid = self.p, self.body, self.cid
-        damping = tol.SIM_FLOAT_DAMPING_N_S_MM * FORCE_SCALE
+        damping = self._float_damping
         js = p.getJointStates(b, range(6), physicsClientId=cid)
         joints: list[int] = []          # the joints driven by an explicit torque this step
         torques: list[float] = []
@@ -267,7 +279,7 @@ class Wrist:
                 torques.append(-damping * js[j][1])
             else:
                 self._motor(j, ("hold", float(self.target_grip[j])))
-        weight = self.scene.moving_mass_kg * GRAVITY_MM_S2
+        weight = self._weight
         if self.z_mode == "force":
             self._motor(2, ("free",))
             joints.append(2)
@@ -278,8 +290,7 @@ class Wrist:
             # the reference never runs further ahead than the cap allows (no wind-up)
             z, vz = js[2][:2]
             dt = self.scene.settings.time_step_s
-            m = self.scene.moving_mass_kg
-            kp, kd = servo_gains(m, dt)
+            kp, kd = self._z_gains
             cap = self.force_cap_n * FORCE_SCALE
             self.z_ref -= self.push_speed_mm_s * dt
             self.z_ref = min(max(self.z_ref, z - cap / kp), z + cap / kp)
@@ -344,7 +355,6 @@ class Wrist:
                 fz += fn * n[2] - f1 * d1[2] - f2 * d2[2]
             pen = max(pen, -c[8])
         f = (fx / FORCE_SCALE, fy / FORCE_SCALE, fz / FORCE_SCALE)
-        r_end = max([c[0] for c in self.scene.geom.cylinders] + [0.0])
-        low = op[2] - r_end * math.sqrt(max(0.0, 1.0 - az ** 2))
+        low = op[2] - self._r_end * math.sqrt(max(0.0, 1.0 - az ** 2))
         return WristState(op, wpr, tilt, float(js[2][1]), f, math.sqrt(f[0] ** 2 + f[1] ** 2 + f[2] ** 2),
                           float(pen), float(low))
