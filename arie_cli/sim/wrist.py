@@ -37,11 +37,12 @@ def servo_gains(mass: float, dt_s: float) -> tuple[float, float]:
 
 def rot_wpr(w_deg: float, p_deg: float, r_deg: float) -> np.ndarray:
     """3x3 rotation Rz(r) Ry(p) Rx(w) (degrees in)."""
-    w, p, r = (math.radians(a) for a in (w_deg, p_deg, r_deg))
+    w, p, r = math.radians(w_deg), math.radians(p_deg), math.radians(r_deg)
     cw, sw, cp, sp, cr, sr = math.cos(w), math.sin(w), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
-    rx = np.array([[1, 0, 0], [0, cw, -sw], [0, sw, cw]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rz = np.array([[cr, -sr, 0], [sr, cr, 0], [0, 0, 1]])
+    # the three factors in one array (called twice a time step: one allocation, not three)
+    rx, ry, rz = np.array((1.0, 0.0, 0.0, 0.0, cw, -sw, 0.0, sw, cw,
+                           cp, 0.0, sp, 0.0, 1.0, 0.0, -sp, 0.0, cp,
+                           cr, -sr, 0.0, sr, cr, 0.0, 0.0, 0.0, 1.0)).reshape(3, 3, 3)
     return rz @ ry @ rx
 
 
@@ -89,9 +90,10 @@ def gantry_jacobian(rz: float, ry: float) -> np.ndarray:
 
 def rotation_vector(rot: np.ndarray) -> np.ndarray:
     """The axis times the angle (rad) of a rotation matrix (angles below 180 deg)."""
-    v = 0.5 * np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot.tolist()
+    v = np.array((0.5 * (r21 - r12), 0.5 * (r02 - r20), 0.5 * (r10 - r01)))
     s = math.sqrt(float(v.dot(v)))                   # sin(angle) (np.linalg.norm's own sum, less overhead)
-    c = 0.5 * (float(np.trace(rot)) - 1.0)           # cos(angle)
+    c = 0.5 * ((r00 + r11 + r22) - 1.0)              # cos(angle) (the trace, summed as np.trace does)
     if s < 1e-12:
         return v
     return v * (math.atan2(s, c) / s)
