@@ -90,6 +90,10 @@ SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.
 # all gone below 0.002). At 0.0002 (a few um) no more than the touching points are kept and a
 # step costs half (measured 0.53 -> 0.29 ms with 92 bore pieces); closed-form checks unchanged.
 SIM_CONTACT_BREAKING_THRESHOLD = 0.0002
+# (Bullet's per-body contactProcessingThreshold is left at its default, every manifold point to
+# the solver: 70 % of the points of a crankshaft ARIE trial are 0-4 um apart, and they are what
+# keeps the step's penetration down -- at 1 um crankshaft trial 3 (seed 2017) sank 22.6 um
+# against 5.7, at 0 trials 0 and 3 went invalid; issue 12, measured.)
 SIM_PEG_DENSITY_KG_MM3 = 7.85e-6     # steel
 SIM_GRIP_TORQUE_CAP_NMM = 2000.0     # moment at which the peg slips in the grip, N mm
 SIM_GRIP_STIFFNESS_NMM_RAD = 1e4     # rotational compliance of the grip (RCC-like), N mm/rad
@@ -196,6 +200,10 @@ SIM_SOLVER = "pgs"                   # Bullet's iterative solver (its MLCP Dantz
 SIM_GLOBAL_CFM = 1e-6                # regularisation of the MLCP solvers (solver='dantzig'/'lcp_pgs')
 SIM_SAGITTA_FRACTION = 0.12          # scene bore polygons: sagitta <= this x radial clearance
                                      # (centred on the circle: radius within +-0.06 c)
+# Fewer pieces would be faster (64 instead of the crankshaft bearing's 92: -21 % trial CPU) but
+# the trial-settings wedge check fails: 1 deg rigid wedge (9.75 in 9.80, mu 0.3, 50 iterations)
+# stops at 2.881 mm with 92 segments, 2.783 with 80, 2.757 with 72, 2.632 with 64 (theory 2.950,
+# tolerance 0.1; issue 12, measured).
 SIM_SEGMENTS_MAX = 256               # (resolution costs time: every piece is a contact candidate)
 SIM_TRIAL_PENETRATION_FRACTION = 1.0  # a trial sinking deeper than the radial clearance x this is invalid
 SIM_ENTERED_DEPTH_MM = 0.05         # O_p this far below the mouth: the peg has entered the hole
