@@ -37,11 +37,12 @@ def servo_gains(mass: float, dt_s: float) -> tuple[float, float]:
 
 def rot_wpr(w_deg: float, p_deg: float, r_deg: float) -> np.ndarray:
     """3x3 rotation Rz(r) Ry(p) Rx(w) (degrees in)."""
-    w, p, r = (math.radians(a) for a in (w_deg, p_deg, r_deg))
+    w, p, r = math.radians(w_deg), math.radians(p_deg), math.radians(r_deg)
     cw, sw, cp, sp, cr, sr = math.cos(w), math.sin(w), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
-    rx = np.array([[1, 0, 0], [0, cw, -sw], [0, sw, cw]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rz = np.array([[cr, -sr, 0], [sr, cr, 0], [0, 0, 1]])
+    # the three factors in one array (called twice a time step: one allocation, not three)
+    rx, ry, rz = np.array((1.0, 0.0, 0.0, 0.0, cw, -sw, 0.0, sw, cw,
+                           cp, 0.0, sp, 0.0, 1.0, 0.0, -sp, 0.0, cp,
+                           cr, -sr, 0.0, sr, cr, 0.0, 0.0, 0.0, 1.0)).reshape(3, 3, 3)
     return rz @ ry @ rx
 
 
@@ -89,9 +90,10 @@ def gantry_jacobian(rz: float, ry: float) -> np.ndarray:
 
 def rotation_vector(rot: np.ndarray) -> np.ndarray:
     """The axis times the angle (rad) of a rotation matrix (angles below 180 deg)."""
-    v = 0.5 * np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
-    s = float(np.linalg.norm(v))                     # sin(angle)
-    c = 0.5 * (float(np.trace(rot)) - 1.0)           # cos(angle)
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rot.tolist()
+    v = np.array((0.5 * (r21 - r12), 0.5 * (r02 - r20), 0.5 * (r10 - r01)))
+    s = math.sqrt(float(v.dot(v)))                   # sin(angle) (np.linalg.norm's own sum, less overhead)
+    c = 0.5 * ((r00 + r11 + r22) - 1.0)              # cos(angle) (the trace, summed as np.trace does)
     if s < 1e-12:
         return v
     return v * (math.atan2(s, c) / s)
@@ -108,7 +110,7 @@ def grip_torque(held: np.ndarray, angles, rates, kp: float, kd: float, cap: floa
     actual = rot_wpr(math.degrees(rx), math.degrees(ry), math.degrees(rz))
     omega = jac @ np.asarray(rates, dtype=float)
     tau = kp * rotation_vector(held @ actual.T) - kd * omega
-    n = float(np.linalg.norm(tau))
+    n = math.sqrt(float(tau.dot(tau)))
     if n > cap:
         tau *= cap / n
     return jac.T @ tau
@@ -151,6 +153,13 @@ class Wrist:
         self.z_ref = 0.0
         self.push_n = 0.0             # the z servo's last downward force, N
         self._motors: list[tuple | None] = [None] * 6   # each joint's solver motor as last set
+        self._target_rot: tuple | None = None           # (target_wpr, rot_wpr of it) as last computed
+        # per-step constants of apply() (world units)
+        dt = s.time_step_s
+        self._float_damping = tol.SIM_FLOAT_DAMPING_N_S_MM * FORCE_SCALE
+        self._weight = scene.moving_mass_kg * GRAVITY_MM_S2
+        self._z_gains = servo_gains(scene.moving_mass_kg, dt)
+        self._r_end = max([c[0] for c in scene.geom.cylinders] + [0.0])
 
     # -- kinematics -------------------------------------------------------------------------
     def grip_of(self, op_mm, wpr_deg) -> np.ndarray:
@@ -203,7 +212,12 @@ class Wrist:
     def held_rotation(self) -> np.ndarray:
         """The orientation the servo holds: the command, but with the twist free its turn about the
         peg axis replaced by the peg's own (swing-twist split: only the axis is held)."""
-        rt = rot_wpr(*self.target_wpr)
+        memo = self._target_rot
+        if memo is not None and memo[0] is self.target_wpr:    # the same command as last time
+            rt = memo[1]
+        else:
+            rt = rot_wpr(*self.target_wpr)
+            self._target_rot = (self.target_wpr, rt)
         if not self.twist_free:
             return rt
         return rt @ rot_z(math.radians(self.twist_lag_deg()))
@@ -254,7 +268,7 @@ class Wrist:
 
     def apply(self) -> None:
         p, b, cid = self.p, self.body, self.cid
-        damping = tol.SIM_FLOAT_DAMPING_N_S_MM * FORCE_SCALE
+        damping = self._float_damping
         js = p.getJointStates(b, range(6), physicsClientId=cid)
         joints: list[int] = []          # the joints driven by an explicit torque this step
         torques: list[float] = []
@@ -267,7 +281,7 @@ class Wrist:
                 torques.append(-damping * js[j][1])
             else:
                 self._motor(j, ("hold", float(self.target_grip[j])))
-        weight = self.scene.moving_mass_kg * GRAVITY_MM_S2
+        weight = self._weight
         if self.z_mode == "force":
             self._motor(2, ("free",))
             joints.append(2)
@@ -278,8 +292,7 @@ class Wrist:
             # the reference never runs further ahead than the cap allows (no wind-up)
             z, vz = js[2][:2]
             dt = self.scene.settings.time_step_s
-            m = self.scene.moving_mass_kg
-            kp, kd = servo_gains(m, dt)
+            kp, kd = self._z_gains
             cap = self.force_cap_n * FORCE_SCALE
             self.z_ref -= self.push_speed_mm_s * dt
             self.z_ref = min(max(self.z_ref, z - cap / kp), z + cap / kp)
@@ -344,7 +357,6 @@ class Wrist:
                 fz += fn * n[2] - f1 * d1[2] - f2 * d2[2]
             pen = max(pen, -c[8])
         f = (fx / FORCE_SCALE, fy / FORCE_SCALE, fz / FORCE_SCALE)
-        r_end = max([c[0] for c in self.scene.geom.cylinders] + [0.0])
-        low = op[2] - r_end * math.sqrt(max(0.0, 1.0 - az ** 2))
+        low = op[2] - self._r_end * math.sqrt(max(0.0, 1.0 - az ** 2))
         return WristState(op, wpr, tilt, float(js[2][1]), f, math.sqrt(f[0] ** 2 + f[1] ** 2 + f[2] ** 2),
                           float(pen), float(low))
