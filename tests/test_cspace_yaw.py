@@ -308,7 +308,8 @@ def test_the_tilt_is_raised_where_the_yaw_region_is_no_arie(long_arm_cross):
     assert low[0].exists and not low[1].exists and "does not cover" in low[1].reason
     assert r.tilt_deg == pytest.approx(_larger_tilts(low[0].tilt_deg, r.min_tilt_deg)[0], abs=1e-12)
     assert r.tilt_deg == pytest.approx(1.25 * low[0].tilt_deg, abs=1e-9)
-    assert "raised to 24.00 deg by Algorithm 1 because the (theta_z, z) region at 19.20 deg" in r.tilt_reason
+    assert ("raised to 24.00 deg by Algorithm 1 because the (theta_z, z) region at 19.20 deg about h45 is not "
+            "an ARIE") in r.tilt_reason
     first, yaw = r.stage_entries()[0], r.yaw_entry()
     assert first.tilt_deg == yaw.tilt_deg == r.tilt_deg and first.exists and yaw.exists
     lo, hi = yaw.yaw_capture_deg
@@ -356,3 +357,25 @@ def test_weakest_rise_finds_a_reversal_the_mean_slope_hides():
     # the plain V keeps rising both ways; one sample beside the lowest leaves no interval: inf
     assert weakest_rise(ys, [2.0 * math.radians(abs(y)) for y in ys]) == pytest.approx((2.0, 2.0), rel=1e-9)
     assert weakest_rise([0.0, 0.25, 0.5], [0.0, 0.1, 0.2])[0] == math.inf
+
+
+def test_a_convex_pair_moves_to_the_other_axis_for_the_yaw():
+    """A small triangle (5.00 in 5.05 across the sides, corner on X_h): about X_h at 19.2 deg its
+    capture is short of the position error; about Y_h (no mirror line of the triangle) the R^3
+    region is an ARIE but its V is one-sided, so no probe suits it. Algorithm 1 then takes X_h at
+    the next larger tilt, where both regions are ARIEs and the plan probes the yaw."""
+    from arie_cli.cspace.analysis import _larger_tilts
+
+    pair = polygon_pair(3, 5.0 / math.sqrt(3.0), 5.05 / math.sqrt(3.0), depth=15.0)
+    r = analyze_region(pair)
+    r3 = [e for e in r.arie if e.subspace == ("x", "y", "z")]
+    assert (r3[0].tilt_axis, r3[0].exists) == ("x", False) and "does not cover the position" in r3[0].reason
+    assert (r3[1].tilt_axis, r3[1].exists) == ("y", True)
+    assert r.tilt_axis == "x" and r.tilt_deg == pytest.approx(_larger_tilts(r3[0].tilt_deg, r.min_tilt_deg)[0], abs=1e-9)
+    assert "moved to 24.00 deg about x by Algorithm 1 because the (theta_z, z) region at 19.20 deg about y" in r.tilt_reason
+    assert r.stage_entries()[0].tilt_axis == "x" and r.yaw_entry().exists and r.yaw_entry().tilt_axis == "x"
+    # each orientation is listed once
+    keys = [(e.subspace, e.tilt_axis, e.tilt_deg) for e in r.arie]
+    assert len(keys) == len(set(keys))
+    plan = plan_insertion(pair)
+    assert plan.tilt_axis == "x" and len(plan.yaw_probes) == 2

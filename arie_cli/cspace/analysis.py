@@ -289,10 +289,14 @@ def analyze_region(pair: PairFeatures, *, tilt_deg: float | None = None, tilt_ax
         if not e2.exists and len(chosen) == 1 and tilt_deg is None:
             raised = _raise_for_yaw(setup, chosen[0][0], e2, float(found.min_tilt_deg), entries)
             if raised is not None:
+                was = chosen[0][0]
                 chosen, (e2, yaw_curve) = [raised[0]], raised[1]
-                tilt0 = float(raised[0][0].tilt_deg)
-                reason0 = (f"{found.tilt_reason}; raised to {tilt0:.2f} deg by Algorithm 1 because the "
-                           f"(theta_z, z) region at {found.tilt_deg:.2f} deg is not an ARIE ({raised[2]})")
+                now = raised[0][0]
+                tilt0 = float(now.tilt_deg)
+                to = (f"raised to {tilt0:.2f} deg" if now.tilt_axis == was.tilt_axis else
+                      f"moved to {tilt0:.2f} deg about {now.tilt_axis}")
+                reason0 = (f"{found.tilt_reason}; {to} by Algorithm 1 because the (theta_z, z) region at "
+                           f"{float(was.tilt_deg):.2f} deg about {was.tilt_axis} is not an ARIE ({raised[2]})")
     if chosen:
         say("rotate-back schedule")
         last = chosen[-1]
@@ -644,25 +648,35 @@ def _back_project(e: RegionEntry, scene: Scene, prev: RegionEntry, friction: flo
 
 def _raise_for_yaw(setup: "_Setup", first: RegionEntry, e2: RegionEntry, min_tilt: float,
                    entries: list) -> tuple[tuple[RegionEntry, Scene], tuple[RegionEntry, "YawCurve"], str] | None:
-    """Algorithm 1 for the yaw: the first stage's R^3 region at ``first``'s tilt is an ARIE but
-    its (theta_z, z) region ``e2`` is not, so the yaw error would stay (no probe). Where mirrored
-    probes could be planned about that axis (:func:`arie_cli.cspace.yaw.probes_possible`), the
-    same axis and yaw at the larger tilts (:func:`_larger_tilts`): the first whose R^3 region is
-    an ARIE over the orientation uncertainty (as the stage's search asks) and whose (theta_z, z)
-    region is one too replaces the stage (((entry, scene), (yaw entry, curve), why the first
-    tilt was not kept)); every region tried is appended to ``entries``. None: none is, the
-    stage stays as it was. (Unseen cross_c, 16/5 in 16.16/5.16: at 19.2 deg its V descends only
-    within +-0.25 deg before a shelf; at 24.0 deg it descends over the +-15 deg window.)"""
+    """Algorithm 1 for the yaw: the first stage's R^3 region at ``first``'s orientation is an
+    ARIE but its (theta_z, z) region ``e2`` is not, so the yaw error would stay (no probe). The
+    orientations tried instead, each only about an axis the mirrored probes suit
+    (:func:`arie_cli.cspace.yaw.probes_possible`): the same axis at the larger tilts
+    (:func:`_larger_tilts`), then -- a convex pair tilted about X_h or Y_h -- the other of the two
+    at the stage's tilt and the larger ones. The first whose R^3 region is an ARIE over the
+    orientation uncertainty (as the stage's search asks) and whose (theta_z, z) region is one too
+    replaces the stage: ((entry, scene), (yaw entry, curve), why the first was not kept). Every
+    region tried is appended to ``entries``. None: none is, the stage stays as it was.
+    (Unseen cross_c, 16/5 in 16.16/5.16: at 19.2 deg its V descends only within +-0.25 deg before
+    a shelf; at 24.0 deg over the whole window. Unseen tri5, 5.00 in 5.05: about X_h its capture
+    at 19.2 deg is short of the position error, about Y_h -- no mirror line of the triangle --
+    its V is one-sided and no probe suits it.)"""
     from arie_cli.cspace.yaw import probes_possible
 
-    o0 = Orientation(first.tilt_axis, float(first.tilt_deg), float(first.yaw_deg))
-    if not probes_possible(setup.pair, o0.tilt_axis):
-        return None
     pair, stage = setup.pair, first.stage
-    for tt in _larger_tilts(o0.tilt_deg, min_tilt):
-        o = Orientation(o0.tilt_axis, tt, o0.yaw_deg)
-        setup.say(f"stage {stage}: R^3 region at tilt {tt:.2f} deg about {o.tilt_axis} (for the yaw)")
-        setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {tt:.2f} deg about {o.tilt_axis}")
+    t0, yaw0 = float(first.tilt_deg), float(first.yaw_deg)
+    tries = [(first.tilt_axis, tt) for tt in _larger_tilts(t0, min_tilt)]
+    if pair.convex and first.tilt_axis in ("x", "y"):
+        other = "y" if first.tilt_axis == "x" else "x"
+        m = min_tilt_deg(pair.peg.layers[stage].section, setup.bore, other)
+        tries += [(other, tt) for tt in [t0] + _larger_tilts(t0, m)]
+    for axis, tt in tries:
+        if not probes_possible(pair, axis) or any(
+                e.subspace == ("x", "y", "z") and e.tilt_axis == axis and float(e.tilt_deg) == tt for e in entries):
+            continue                    # no probe about it, or tried already (and not taken)
+        o = Orientation(axis, tt, yaw0)
+        setup.say(f"stage {stage}: R^3 region at tilt {tt:.2f} deg about {axis} (for the yaw)")
+        setup.clock.check(f"stage {stage + 1}, the R^3 region at tilt {tt:.2f} deg about {axis}")
         scene = Scene(setup.hole, setup.peg, o)
         e = _entry(_region_test(setup.tests, scene, setup.friction, stage, capture=setup.capture), o, stage)
         if e.exists:
@@ -672,7 +686,7 @@ def _raise_for_yaw(setup: "_Setup", first: RegionEntry, e2: RegionEntry, min_til
         entries.append(e)
         if not e.exists:
             continue
-        setup.say(f"(theta_z, z): depth against yaw at tilt {tt:.2f} deg")
+        setup.say(f"(theta_z, z): depth against yaw at tilt {tt:.2f} deg about {axis}")
         y2, curve = _yaw_subspace(scene, setup.friction, setup.uncertainty_deg, pair, setup.clock, setup.tests,
                                   setup.capture)
         entries.append(y2)
