@@ -7,7 +7,6 @@ rich table or, with ``--json``, as deterministic JSON on stdout.
 
 from __future__ import annotations
 
-import json
 import sys
 from contextlib import contextmanager
 from pathlib import Path
@@ -43,8 +42,12 @@ def build_report(pair, extra: dict | None = None) -> dict:
 
 
 def dumps(doc: dict) -> str:
-    """Deterministic JSON text (sorted keys, 2-space indent, trailing newline)."""
-    return json.dumps(doc, indent=2, sort_keys=True, allow_nan=False) + "\n"
+    """Deterministic JSON text (sorted keys, 2-space indent, trailing newline): the text of
+    ``json.dumps(doc, indent=2, sort_keys=True, allow_nan=False)``, written faster
+    (:mod:`arie_cli.jsontext`)."""
+    from arie_cli.jsontext import dumps as json_text
+
+    return json_text(doc) + "\n"
 
 
 def _fmt(v, nd: int = 4) -> str:
