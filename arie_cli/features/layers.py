@@ -17,7 +17,7 @@ from shapely.geometry import Polygon
 from arie_cli import tolerances as tol
 from arie_cli.features.model import Section
 from arie_cli.features.sections import (Shape2D, circle_from_points, classify_polygon,
-                                         polygon_dims, turning_angles)
+                                         outline_points, polygon_dims, turning_angles)
 
 
 @dataclass
@@ -147,10 +147,11 @@ def start_at_x(ring: np.ndarray) -> np.ndarray:
 def radial_measure(poly: Polygon, kind: str, center=(0.0, 0.0)) -> float:
     """Size of a section used for chamfer widths (mm): radius for round sections, inradius for
     polygons, equivalent radius sqrt(area / pi) otherwise."""
-    shape = classify_polygon(poly)
     c = np.asarray(center, dtype=np.float64)
     if kind == "round":
-        return float(np.linalg.norm(shape.raw - c, axis=1).max())
+        # the farthest outline point: no classification needed (it was half the chamfer's cost)
+        return float(np.linalg.norm(outline_points(poly) - c, axis=1).max())
+    shape = classify_polygon(poly)
     if kind == "convex_polygon" and shape.straight:
         return polygon_dims(shape.ring, c)[1]
     return math.sqrt(poly.area / math.pi)

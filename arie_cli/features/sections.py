@@ -60,6 +60,16 @@ def _dedupe(ring: np.ndarray) -> np.ndarray:
     return ring[step > 1e-12]
 
 
+def outline_points(poly: Polygon) -> np.ndarray:
+    """Every point (n, 2) of the exterior of ``poly``, counter-clockwise, without the closing
+    point or repeats: the ``raw`` of :func:`classify_polygon`."""
+    return _raw(orient(poly, sign=1.0))
+
+
+def _raw(ccw: Polygon) -> np.ndarray:
+    return _dedupe(np.asarray(ccw.exterior.coords)[:-1])
+
+
 def _positions_in(pts: np.ndarray, ring: np.ndarray) -> np.ndarray:
     """For every point of ``pts`` (n, 2), the index of the ring vertex with exactly its
     coordinates (the last one if the ring repeats it), or -1. The coordinate pairs are sorted
@@ -146,7 +156,7 @@ def classify_polygon(poly: Polygon, *, n_pieces: int = 1, circles=(),
     collinearity and convexity tolerances (lengths, never angles).
     """
     poly = orient(poly, sign=1.0)
-    raw = _dedupe(np.asarray(poly.exterior.coords)[:-1])
+    raw = _raw(poly)
     holes = len(poly.interiors)
     c = poly.centroid
     centroid = (float(c.x), float(c.y))
