@@ -35,6 +35,14 @@ class Slicer:
         self.edges = self.topo.edges
         self.face_edges = self.topo.face_edges
         self.z = self.v[:, 2]
+        self._edge_z = None
+
+    def _edge_heights(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper vertex height (E,) of every edge (computed on the first slice)."""
+        if self._edge_z is None:
+            z0, z1 = self.z[self.edges[:, 0]], self.z[self.edges[:, 1]]
+            self._edge_z = (np.minimum(z0, z1), np.maximum(z0, z1))
+        return self._edge_z
 
     def levels(self, merge_mm: float = tol.LEVEL_MERGE_MM) -> np.ndarray:
         """Distinct vertex heights (k,) mm, ascending; heights closer than ``merge_mm`` merged."""
@@ -52,22 +60,24 @@ class Slicer:
         (in winding order) goes up through the plane to the edge where it goes down; a shared
         edge is "up" for one face and "down" for the other, so every point has exactly one
         successor and the rings are the cycles of that successor map.
+
+        Only the crossing edges and their faces are visited: an edge crosses when one end is
+        above the plane (z - h > 0, i.e. z > h) and the other is not, i.e. its lower end is at
+        or below h and its upper end above; its faces are the faces with corners on both sides.
         """
         d = self.z - h
         s = d > 0.0
-        e0, e1 = self.edges[:, 0], self.edges[:, 1]
-        crossing = s[e0] != s[e1]
-        idx = np.nonzero(crossing)[0]
+        lo, hi = self._edge_heights()
+        idx = np.flatnonzero((lo <= h) & (hi > h))
         if len(idx) == 0:
             return []
-        a, b = e0[idx], e1[idx]
+        a, b = self.edges[idx, 0], self.edges[idx, 1]
         t = (d[a] / (d[a] - d[b]))[:, None]
         pts = self.v[a, :2] + t * (self.v[b, :2] - self.v[a, :2])
         pid = np.full(len(self.edges), -1, dtype=np.int64)
         pid[idx] = np.arange(len(idx))
-        fs = s[self.f]
-        mixed = fs.any(axis=1) & ~fs.all(axis=1)
-        fsm = fs[mixed]
+        mixed = self.topo.faces_on(idx)
+        fsm = s[self.f[mixed]]
         nxt_corner = np.roll(fsm, -1, axis=1)
         up = np.argmax(~fsm & nxt_corner, axis=1)
         down = np.argmax(fsm & ~nxt_corner, axis=1)
@@ -92,7 +102,7 @@ def _cycles(nxt: np.ndarray) -> list[np.ndarray]:
 
     Vectorised (a section of a fine mesh has 10^4-10^5 points): pointer doubling gives every
     point its cycle's smallest index; then, with each cycle cut before that index, list ranking
-    gives every point its distance to the cycle's end; one sort by (cycle, position) lists them.
+    gives every point its distance to the cycle's end, hence its place in the list (no sort).
     """
     nxt = np.asarray(nxt, dtype=np.int64)
     n = len(nxt)
@@ -115,8 +125,13 @@ def _cycles(nxt: np.ndarray) -> list[np.ndarray]:
         rank = rank + rank[parent]
         parent = parent[parent]
         span *= 2
-    order = np.lexsort((-rank, low))      # by cycle, then from the start (largest rank) on
-    starts = np.flatnonzero(np.r_[True, low[order][1:] != low[order][:-1]])
+    # by cycle (its smallest index), then from the start (largest rank) on: a point's place is
+    # the cycle's offset (the lengths of the cycles before it) plus its steps from the start
+    length = np.bincount(low, minlength=n)
+    offset = np.cumsum(length) - length
+    order = np.empty(n, dtype=np.int64)
+    order[offset[low] + (length[low] - 1 - rank)] = np.arange(n, dtype=np.int64)
+    starts = offset[np.flatnonzero(length)]
     return np.split(order, starts[1:])
 
 

@@ -148,6 +148,17 @@ class Topology:
         """Every shared edge is used once in each direction."""
         return bool(np.all(self.edge_winding[self.edge_faces == 2] == 0))
 
+    def faces_on(self, edge_ids: np.ndarray) -> np.ndarray:
+        """Ids (ascending, unique) of the faces that have any of the edges ``edge_ids``."""
+        edge_ids = np.asarray(edge_ids, dtype=np.int64)
+        count = self.edge_faces[edge_ids]
+        # the faces of edge e are the sorted half-edges _starts[e] .. _starts[e] + count - 1
+        first = np.repeat(self._starts[edge_ids] - (np.cumsum(count) - count), count)
+        faces = self._order[first + np.arange(len(first))] % self._m
+        on = np.zeros(self._m, dtype=bool)
+        on[faces] = True
+        return np.flatnonzero(on)
+
     def face_adjacency(self) -> np.ndarray:
         """(k, 2) pairs of faces sharing an edge (edges with exactly two faces), in edge order,
         each pair in the order the faces' edges were listed (corner column, then face)."""
