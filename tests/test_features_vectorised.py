@@ -57,9 +57,70 @@ def test_topology_and_face_adjacency_as_before():
     assert np.array_equal(t.face_adjacency(), want)
 
 
+def test_faces_on_edges_are_the_faces_using_them():
+    m = trimesh.creation.icosphere(3)
+    f = np.asarray(m.faces)
+    t = Topology(f, len(m.vertices))
+    rng = np.random.default_rng(4)
+    for size in (0, 1, 7, len(t.edges) // 3, len(t.edges)):
+        ids = np.sort(rng.choice(len(t.edges), size=size, replace=False))
+        chosen = np.zeros(len(t.edges), dtype=bool)
+        chosen[ids] = True
+        want = np.flatnonzero(chosen[t.face_edges].any(axis=1))
+        assert np.array_equal(t.faces_on(ids), want)
+
+
+def _rings_visiting_every_face(sl, h):
+    """Slicer.rings as it was written first: every vertex of every face tested."""
+    from arie_cli.features.slicing import _cycles
+
+    d = sl.z - h
+    s = d > 0.0
+    e0, e1 = sl.edges[:, 0], sl.edges[:, 1]
+    idx = np.nonzero(s[e0] != s[e1])[0]
+    if len(idx) == 0:
+        return []
+    a, b = e0[idx], e1[idx]
+    t = (d[a] / (d[a] - d[b]))[:, None]
+    pts = sl.v[a, :2] + t * (sl.v[b, :2] - sl.v[a, :2])
+    pid = np.full(len(sl.edges), -1, dtype=np.int64)
+    pid[idx] = np.arange(len(idx))
+    fs = s[sl.f]
+    mixed = fs.any(axis=1) & ~fs.all(axis=1)
+    fsm = fs[mixed]
+    nxt_corner = np.roll(fsm, -1, axis=1)
+    up = np.argmax(~fsm & nxt_corner, axis=1)
+    down = np.argmax(fsm & ~nxt_corner, axis=1)
+    fe = sl.face_edges[mixed]
+    rows = np.arange(len(fe))
+    nxt = np.full(len(idx), -1, dtype=np.int64)
+    nxt[pid[fe[rows, up]]] = pid[fe[rows, down]]
+    if (nxt < 0).any():
+        return []
+    return [pts[c] for c in _cycles(nxt) if len(c) >= 3]
+
+
+@pytest.mark.parametrize("shape", ["sphere", "annulus"])
+def test_slice_rings_as_when_every_face_was_visited(shape):
+    from arie_cli.features.slicing import Slicer
+
+    if shape == "sphere":
+        m = trimesh.creation.icosphere(4)
+    else:
+        m = trimesh.creation.annulus(r_min=1.0, r_max=2.0, height=3.0, sections=64)
+    v = np.asarray(m.vertices, dtype=np.float64)
+    sl = Slicer(v, np.asarray(m.faces))
+    zs = np.unique(v[:, 2])
+    heights = np.concatenate([zs[::7], 0.5 * (zs[1:] + zs[:-1])[::5], [zs[0] - 1, zs[-1] + 1]])
+    for h in heights:
+        got, want = sl.rings(float(h)), _rings_visiting_every_face(sl, float(h))
+        assert len(got) == len(want)
+        assert all(np.array_equal(a, b) for a, b in zip(got, want))
+
+
 def test_weighted_outer_sum_is_the_face_by_face_sum():
     rng = np.random.default_rng(3)
-    for k in (0, 1, 5, 40000, 100001):
+    for k in (0, 1, 5, 40000, 65536, 65537, 100001, 131073):
         w, x = rng.random(k), rng.normal(size=(k, 3))
         ref = (w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)
         assert np.array_equal(patches.weighted_outer_sum(w, x), ref)

@@ -256,22 +256,34 @@ def _plane(pts: np.ndarray, fn: np.ndarray, fa: np.ndarray):
     return np.asarray(c, dtype=np.float64), n, float(np.abs(d).max()), float(np.sqrt((d * d).mean()))
 
 
-def weighted_outer_sum(w: np.ndarray, x: np.ndarray, chunk: int = 1 << 15) -> np.ndarray:
+def weighted_outer_sum(w: np.ndarray, x: np.ndarray, chunk: int = 1 << 16) -> np.ndarray:
     """sum_i w_i x_i x_i^T (3, 3) of weights (k,) and vectors (k, 3), bit for bit
-    ``(w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)`` (numpy adds the rows
-    of such an axis-0 sum one after the other; the chunks carry the running sum on), without
-    its (k, 3, 3) temporaries: five times faster on a large patch. The exact sums matter: the
-    axis of an exactly ruled patch is an eigenvector of this matrix, and a matrix product
-    would change its last bits (the golden programs carry them)."""
-    acc = None
-    for lo in range(0, len(w), chunk):
-        blk = w[lo:lo + chunk, None, None] * x[lo:lo + chunk, :, None] * x[lo:lo + chunk, None, :]
-        if acc is not None:
-            blk = np.concatenate([acc[None], blk])
-        acc = blk.sum(axis=0)
-    if acc is None:
+    ``(w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)``: every entry is the
+    product (w_i x_ia) x_ib summed over i in order, one after the other (numpy's axis-0 sum of
+    such an array adds its rows so). The exact sums matter: the axis of an exactly ruled patch
+    is an eigenvector of this matrix, and a matrix product would change its last bits (the
+    golden programs carry them). The nine products are laid out as rows (9, k) and summed with
+    ``np.add.accumulate`` along them -- a running sum, sequential by definition -- in chunks
+    that carry the sum on (no (k, 3, 3) temporaries): twice as fast as the axis-0 sum."""
+    k = len(w)
+    if k == 0:
         return np.zeros((3, 3))
-    return acc
+    xt = np.asarray(x, dtype=np.float64).T
+    acc = None
+    buf = np.empty((9, min(k, chunk)))
+    wa = np.empty(min(k, chunk))
+    for lo in range(0, k, chunk):
+        hi = min(k, lo + chunk)
+        p = buf[:, :hi - lo]
+        for a in range(3):
+            np.multiply(w[lo:hi], xt[a, lo:hi], out=wa[:hi - lo])
+            for b in range(3):
+                np.multiply(wa[:hi - lo], xt[b, lo:hi], out=p[3 * a + b])
+        if acc is not None:
+            p[:, 0] += acc                      # the running sum goes on from the last chunk
+        np.add.accumulate(p, axis=1, out=p)
+        acc = p[:, -1].copy()
+    return acc.reshape(3, 3)
 
 
 def plane_fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
