@@ -275,3 +275,14 @@ def test_non_convex_clearance_prefilter_keeps_every_deciding_yaw(case):
         assert kept.all() and full.max() < 0
     else:
         assert full.max() > 0 and (~kept).sum() > len(yaws) // 2     # the prefilter did cut
+
+
+@pytest.mark.parametrize("k", [2, 3])
+def test_row_norms_are_numpys(k):
+    from arie_cli.rows import norms
+
+    rng = np.random.default_rng(11 + k)
+    for n in (0, 1, 7, 5000):
+        x = rng.normal(size=(n, k)) * 10.0 ** rng.uniform(-6, 6, size=(n, 1))
+        for a in (x, x[::3], np.asfortranarray(x)):
+            assert np.array_equal(norms(a), np.linalg.norm(a, axis=1))

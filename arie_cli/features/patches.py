@@ -26,6 +26,7 @@ import numpy as np
 
 from arie_cli import tolerances as tol
 from arie_cli.features.lsq import levenberg_marquardt
+from arie_cli.rows import norms
 
 #: at most this many vertices of a patch enter a least-squares fit (an even stride over them)
 FIT_SAMPLE = 6000
@@ -195,7 +196,7 @@ def _cylinder_part(fidx, vertices, faces, normals, areas, tols, max_sin):
             a = ax + x[0] * u + x[1] * v
             a = a / np.linalg.norm(a)
             d = q - (x[2] * u + x[3] * v)
-            return np.linalg.norm(d - (d @ a)[:, None] * a, axis=1) - x[4]
+            return norms(d - (d @ a)[:, None] * a) - x[4]
 
         x = levenberg_marquardt(res, np.array([0.0, 0.0, ctr[0], ctr[1], r]))
         a = ax + x[0] * u + x[1] * v
@@ -383,7 +384,7 @@ def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
         a, o = unpack(x)
         d = pp - o
         ta = d @ a
-        dist = np.linalg.norm(d - ta[:, None] * a, axis=1)
+        dist = norms(d - ta[:, None] * a)
         if cone:
             return (dist - (x[4] + x[5] * ta)) / math.sqrt(1.0 + x[5] * x[5])
         return dist - x[4]
@@ -399,7 +400,7 @@ def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
     if full is None:
         d = pts_all - o
         ta = d @ a
-        full = np.linalg.norm(d - ta[:, None] * a, axis=1) - x[4]
+        full = norms(d - ta[:, None] * a) - x[4]
     dev = float(np.abs(full).max())
     rms = float(np.sqrt((full * full).mean()))
     if dev > fit_tol:
@@ -432,13 +433,13 @@ def _longest_across(vertices: np.ndarray, faces: np.ndarray, a: np.ndarray) -> f
         e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
         dv = vertices[e[:, 1]] - vertices[e[:, 0]]
         perp = dv - (dv @ a)[:, None] * a
-        best = max(best, float(np.linalg.norm(perp, axis=1).max()))
+        best = max(best, float(norms(perp).max()))
     return best
 
 
 def _perp_norms(dv: np.ndarray, a: np.ndarray) -> np.ndarray:
     perp = dv - (dv @ a)[:, None] * a
-    return np.linalg.norm(perp, axis=1)
+    return norms(perp)
 
 
 class _Edges:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from arie_cli import tolerances as tol
+from arie_cli.rows import norms
 from arie_cli.features.slicing import Slicer, Topology
 
 
@@ -189,7 +190,7 @@ class Profile:
 
             xy = self.vertices[p.verts, :2]
             ctr, r = circle_from_points(xy)
-            rad = np.linalg.norm(xy - ctr, axis=1)
+            rad = norms(xy - ctr)
             if rad.max() - rad.min() > tol.ROUND_ON_CIRCLE_MM:
                 ctr, r = circle_fit(xy)     # not all on one circle (noise): least squares
             z0, z1 = self._zr[i]

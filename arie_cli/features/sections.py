@@ -23,6 +23,7 @@ from shapely.geometry import Point, Polygon
 from shapely.geometry.polygon import orient
 
 from arie_cli import tolerances as tol
+from arie_cli.rows import norms
 
 
 @dataclass(frozen=True)
@@ -56,7 +57,7 @@ def turning_angles(ring: np.ndarray) -> np.ndarray:
 
 
 def _dedupe(ring: np.ndarray) -> np.ndarray:
-    step = np.linalg.norm(ring - np.roll(ring, 1, axis=0), axis=1)
+    step = norms(ring - np.roll(ring, 1, axis=0))
     return ring[step > 1e-12]
 
 
@@ -184,7 +185,7 @@ def classify_polygon(poly: Polygon, *, n_pieces: int = 1, circles=(),
     convex = inside <= conv_tol and holes == 0 and n_pieces == 1
     if n_corners == 0 and convex:
         ctr, r = circle_from_points(raw)
-        rad = np.linalg.norm(raw - ctr, axis=1)
+        rad = norms(raw - ctr)
         max_turn = float(np.abs(turning_angles(raw)).max())
         if rad.max() - rad.min() <= 2.0 * rad.max() * (1.0 - math.cos(max_turn)) + 2e-5:
             return Shape2D("round", raw, raw, 0, False, float(poly.area), centroid)
@@ -277,7 +278,7 @@ def circle_from_points(pts: np.ndarray) -> tuple[np.ndarray, float]:
     b = (q ** 2).sum(axis=1)
     sol, *_ = np.linalg.lstsq(a, b, rcond=None)
     ctr = m + sol[:2]
-    rad = np.linalg.norm(p - ctr, axis=1)
+    rad = norms(p - ctr)
     if rad.max() - rad.min() <= tol.ROUND_ON_CIRCLE_MM:
         return ctr, float(rad.mean())     # all on the circle: the mean removes float32 noise
     return ctr, float(rad.max())

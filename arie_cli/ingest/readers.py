@@ -22,6 +22,7 @@ import numpy as np
 from arie_cli import tolerances as tol
 from arie_cli.errors import GeometryError, InputError
 from arie_cli.native import quiet_c_output
+from arie_cli.rows import norms
 from arie_cli.ingest.topology import Topology, stable_order, unique_first_inverse, vertex_components
 
 UNIT_SCALE_TO_MM = {"mm": 1.0, "inch": 25.4, "in": 25.4, "m": 1000.0, "cm": 10.0}
@@ -87,7 +88,7 @@ def _face_cross(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
 
 def _normals_areas(cross: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    ln = np.linalg.norm(cross, axis=1)
+    ln = norms(cross)
     return cross / np.where(ln > 0, ln, 1.0)[:, None], 0.5 * ln
 
 
