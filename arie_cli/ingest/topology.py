@@ -84,23 +84,27 @@ def vertex_components(edges: np.ndarray, n: int) -> tuple[int, np.ndarray]:
     Vectorised union-find: every edge whose ends have different roots hooks the larger root
     under the smaller (``minimum.at``), then pointers jump to their roots, until every edge
     joins one root. A vertex's parent never exceeds it, so the roots are the components'
-    smallest vertices. (This keeps scipy.sparse -- 0.3 s to import -- off the STEP path.)
+    smallest vertices. An edge is carried from round to round by its ends' roots (not its ends),
+    so only the edges still joining two trees are gathered. (This keeps scipy.sparse -- 0.2-0.3 s
+    to import -- off the recognition path.)
     """
     parent = np.arange(n, dtype=np.int64)
     e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    u, v = e[:, 0], e[:, 1]
-    while len(u):
-        pu, pv = parent[u], parent[v]
+    pu, pv = e[:, 0], e[:, 1]           # the roots of every edge's ends (each vertex its own)
+    while len(pu):
         differ = pu != pv
         if not differ.any():
             break
-        u, v, pu, pv = u[differ], v[differ], pu[differ], pv[differ]   # joined edges stay joined
-        np.minimum.at(parent, np.maximum(pu, pv), np.minimum(pu, pv))
+        pu, pv = pu[differ], pv[differ]   # joined edges stay joined
+        hi, lo = np.maximum(pu, pv), np.minimum(pu, pv)
+        np.minimum.at(parent, hi, lo)
         while True:
             jumped = parent[parent]
             if np.array_equal(jumped, parent):
                 break
             parent = jumped
+        # every vertex points at its root: an edge's ends now have the roots its old roots have
+        pu, pv = parent[hi], parent[lo]
     roots = parent == np.arange(n)
     rank = np.cumsum(roots) - 1
     return int(roots.sum()), rank[parent]
