@@ -17,7 +17,7 @@ from arie_cli.features.hole import find_bore, hole_features
 from arie_cli.features.model import Layer, PairFeatures, Section
 from arie_cli.features.pair import pair_features
 from arie_cli.features.peg import PEG_END_CHOICES, UNIFORM_REASONS, peg_features
-from arie_cli.ingest import check_plausible_size, read_meshes
+from arie_cli.ingest import check_plausible_size, largest_extent_mm, read_meshes
 
 __all__ = ["load_pair", "features_json", "units_hint", "PEG_END_CHOICES", "JSON_SCHEMA_VERSION"]
 
@@ -36,7 +36,7 @@ def _read(path, units, say, stl_default_mm: list[float] | None = None):
     is_stl = Path(path).suffix.lower() == ".stl"
     check_plausible_size(bodies, path, units if is_stl else "mm")
     if is_stl and units is None and stl_default_mm is not None:
-        stl_default_mm.append(max(float(np.ptp(b.vertices, axis=0).max()) for b in bodies))
+        stl_default_mm.append(largest_extent_mm(bodies))
     return bodies
 
 
@@ -181,11 +181,12 @@ def _vec(v, nd: int = 6) -> list[float]:
 def _outline(points, nd: int = 6) -> list[list[float]]:
     """``[_vec(p, nd) for p in points]`` in one pass over Python floats (an outline of a fine
     mesh has 10^4 points; numpy scalars made it 0.09 s of an analysis)."""
-    rows = np.asarray(points, dtype=np.float64).reshape(-1, 2).tolist() if len(points) else []
-    out = []
-    for row in rows:
-        out.append([0.0 if (v := round(c, nd)) == 0 else v for c in row])
-    return out
+    if not len(points):
+        return []
+    flat = np.asarray(points, dtype=np.float64).reshape(-1, 2).reshape(-1).tolist()
+    # round(c, nd) + 0.0 is _r's value: adding 0.0 turns -0.0 into 0.0 and leaves the rest
+    rounded = iter([round(c, nd) + 0.0 for c in flat])
+    return list(map(list, zip(rounded, rounded)))
 
 
 def _section_json(sec: Section) -> dict:
