@@ -45,8 +45,7 @@ def candidate_axes(body, max_planar: int = 12) -> list[Candidate]:
     raw = [(wa, ax, True) for wa, ax in sorted(curved, key=lambda t: -t[0])]
     raw += [(wa, ax, False) for wa, ax in planar[:max_planar]]
     # fallback: principal directions of the surface (area-weighted face centroids)
-    v, f = body.vertices, body.faces
-    cen = (v[f[:, 0]] + v[f[:, 1]] + v[f[:, 2]]) / 3.0    # = v[f].mean(axis=1), bit for bit
+    cen = body.face_centroids()
     c = cen - (area[:, None] * cen).sum(axis=0) / total
     cov = weighted_outer_sum(area, c) / total
     raw += [(0.0, v, False) for v in np.linalg.eigh(cov)[1].T]

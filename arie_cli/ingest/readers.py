@@ -70,15 +70,42 @@ class Body:
             self._normals_areas = c
         return c
 
+    def extents_mm(self) -> np.ndarray:
+        """Extent (3,) of the vertices along input X, Y, Z, mm (cached): ``np.ptp(axis=0)``."""
+        e = getattr(self, "_extents", None)
+        if e is None:
+            e = np.ptp(self.vertices, axis=0)
+            self._extents = e
+        return e
+
+    def face_centroids(self) -> np.ndarray:
+        """Centroid (m, 3) of every face, mm (cached): ``vertices[faces].mean(axis=1)``, bit for
+        bit (numpy's mean adds the three corners in order and divides by 3)."""
+        c = getattr(self, "_centroids", None)
+        if c is None:
+            c = _centroids(*_corners(self.vertices, self.faces))
+            self._centroids = c
+        return c
+
     def volume_mm3(self) -> float:
         """Signed volume (mm^3): positive for outward-facing faces."""
         return _volume(self.vertices, self.faces, _face_cross(self.vertices, self.faces))
 
 
-def _face_cross(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+def _corners(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three corners (m, 3) each of every face."""
+    return vertices[faces[:, 0]], vertices[faces[:, 1]], vertices[faces[:, 2]]
+
+
+def _centroids(v0: np.ndarray, v1: np.ndarray, v2: np.ndarray) -> np.ndarray:
+    return (v0 + v1 + v2) / 3.0
+
+
+def _face_cross(vertices: np.ndarray, faces: np.ndarray, corners=None) -> np.ndarray:
     """(v1 - v0) x (v2 - v0) of every face (m, 3): twice its area along its normal. Written
-    out per component (the same products as ``np.cross``, without its temporaries)."""
-    v0, v1, v2 = vertices[faces[:, 0]], vertices[faces[:, 1]], vertices[faces[:, 2]]
+    out per component (the same products as ``np.cross``, without its temporaries).
+    ``corners``: the faces' corners (:func:`_corners`) if already gathered."""
+    v0, v1, v2 = _corners(vertices, faces) if corners is None else corners
     a, b = v1 - v0, v2 - v0
     n = np.empty_like(a)
     n[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
@@ -92,9 +119,11 @@ def _normals_areas(cross: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cross / np.where(ln > 0, ln, 1.0)[:, None], 0.5 * ln
 
 
-def _volume(vertices: np.ndarray, faces: np.ndarray, cross: np.ndarray) -> float:
-    """Signed volume (mm^3) from the face cross products: sum of (v0 - c) . cross / 6."""
-    v0 = vertices[faces[:, 0]] - vertices.mean(axis=0)
+def _volume(vertices: np.ndarray, faces: np.ndarray, cross: np.ndarray,
+            first_corners: np.ndarray | None = None) -> float:
+    """Signed volume (mm^3) from the face cross products: sum of (v0 - c) . cross / 6.
+    ``first_corners``: ``vertices[faces[:, 0]]`` if already gathered."""
+    v0 = (vertices[faces[:, 0]] if first_corners is None else first_corners) - vertices.mean(axis=0)
     return float(np.einsum("ij,ij->", v0, cross) / 6.0)
 
 
@@ -308,10 +337,12 @@ def _closed_body(verts, faces, path: Path, brep, index: int) -> Body:
     body = Body(np.asarray(verts, dtype=np.float64), np.asarray(faces, dtype=np.int64),
                 str(path), list(brep), index)
     body._topology = topo
-    cross = _face_cross(body.vertices, body.faces)
-    vol = _volume(body.vertices, body.faces, cross)
+    corners = _corners(body.vertices, body.faces)
+    cross = _face_cross(body.vertices, body.faces, corners)
+    vol = _volume(body.vertices, body.faces, cross, corners[0])
     if vol >= 0:
         body._normals_areas = _normals_areas(cross)     # computed once, with the volume
+        body._centroids = _centroids(*corners)
     if vol < 0:
         body = Body(body.vertices, body.faces[:, ::-1].copy(), str(path), list(brep), index)
         vol = -vol
@@ -320,9 +351,14 @@ def _closed_body(verts, faces, path: Path, brep, index: int) -> Body:
     return body
 
 
+def largest_extent_mm(bodies: list[Body]) -> float:
+    """The largest extent (mm) of ``bodies`` along an input axis."""
+    return max(float(b.extents_mm().max()) for b in bodies)
+
+
 def check_plausible_size(bodies: list[Body], path: str | Path, units: str | None) -> None:
     """Raise :class:`InputError` if the largest extent is outside the plausible range (mm)."""
-    ext = max(float(np.ptp(b.vertices, axis=0).max()) for b in bodies)
+    ext = largest_extent_mm(bodies)
     if not (tol.PLAUSIBLE_MIN_EXTENT_MM <= ext <= tol.PLAUSIBLE_MAX_EXTENT_MM):
         u = units or "mm"
         raise InputError(f"implausible size: largest extent {ext:.6g} mm when read as {u} "
