@@ -78,11 +78,15 @@ from arie_cli.cli import sweep as _sweep  # noqa: E402,F401
 
 def _exception_classes() -> tuple[tuple[type, ...], tuple[type, ...], tuple[type, ...]]:
     """(click exceptions with ``show()``, exit signals, aborts) of typer's own click copy, of
-    typer itself and of the real click, whichever are importable."""
+    typer itself and of the real click, whichever are importable -- the real click's only if it
+    is loaded: an exception of click's comes from a loaded click, and :func:`_run` asks while
+    it matches one, so click (5 ms) is not imported to look for exceptions nothing raised."""
     shown: list[type] = []
     exits: list[type] = [typer.Exit]
     aborts: list[type] = [typer.Abort]
     for modname in ("typer._click.exceptions", "click.exceptions"):
+        if modname.startswith("click") and modname not in sys.modules:
+            continue
         try:
             mod = __import__(modname, fromlist=["ClickException"])
         except ImportError:
@@ -155,7 +159,6 @@ def _guard_source_date_epoch(args: list[str]) -> None:
 def _run(args: list[str], debug: bool) -> int:
     from arie_cli.outputs import StdoutClosed
 
-    shown, exits, aborts = _exception_classes()
     try:
         interrupts.release()            # a signal that arrived while the modules loaded
         _guard_source_date_epoch(args)
@@ -179,14 +182,15 @@ def _run(args: list[str], debug: bool) -> int:
             traceback.print_exc()
         _say(f"arie: error: {with_hint(e)}")
         return e.exit_code
-    except exits as e:
+    # the click classes are looked up while an exception is matched (see _exception_classes)
+    except _exception_classes()[1] as e:
         interrupts.hold()
         return int(getattr(e, "exit_code", 1) or 0)
-    except aborts:
+    except _exception_classes()[2]:
         interrupts.hold()
         _say("arie: aborted")
         return 130
-    except shown as e:
+    except _exception_classes()[0] as e:
         interrupts.hold()
         _show_usage_error(e)            # usage errors: "Usage: ..." and "Error: ...", exit 2
         return int(getattr(e, "exit_code", 1))
