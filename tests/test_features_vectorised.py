@@ -141,9 +141,24 @@ def test_patch_vertices_and_chords_as_per_patch(sections, n):
         fidx = np.nonzero(labels == c)[0]
         assert np.array_equal(faces_of[c], fidx)
         assert np.array_equal(got[c], np.unique(f[fidx]))
-        a = rng.normal(size=3)
-        a /= np.linalg.norm(a)
-        assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
+        for a in (rng.normal(size=3), np.array([0.0, 0.0, 1.0]), [1e-7, -2e-7, 1.0]):
+            a = np.asarray(a, dtype=np.float64) / np.linalg.norm(a)
+            assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
+
+
+@pytest.mark.parametrize("noise", [0.0, 1e-7, 1e-3])
+def test_chord_search_on_a_fine_cylinder_is_the_whole_pass(noise):
+    # thousands of equal edges along the axis: the estimate keeps the few that can win
+    m = trimesh.creation.cylinder(radius=6.5, height=12.0, sections=3000)
+    v = np.asarray(m.vertices, dtype=np.float64)
+    v = v + np.random.default_rng(2).normal(scale=noise, size=v.shape)
+    f = np.asarray(m.faces, dtype=np.int64)
+    edges = patches._Edges(v, Topology(f, len(v)))
+    side = np.flatnonzero(np.abs(np.asarray(m.face_normals)[:, 2]) < 0.5)
+    for a in ([0.0, 0.0, 1.0], [1e-6, 0.0, 1.0], [0.3, 0.1, 1.0]):
+        a = np.asarray(a) / np.linalg.norm(a)
+        for fidx in (side, side[::7], np.arange(len(f))):
+            assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
 
 
 def test_plane_fit_is_trimesh_plane_fit():

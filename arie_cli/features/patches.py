@@ -444,13 +444,17 @@ def _perp_norms(dv: np.ndarray, a: np.ndarray) -> np.ndarray:
 
 class _Edges:
     """The unique edges of a body as vectors (computed on first use) for the chord lengths of
-    its cylinder patches: a patch's longest edge across its axis is found among the edges at
-    least as long as the longest across the axis of its 256 longest edges (an edge is never
-    longer across the axis than it is), so only those few are projected. The result is the
-    value :func:`_longest_across` gives, bit for bit (an edge's two directions project to the
-    same length)."""
+    its cylinder patches. A patch's longest edge across its axis ``a`` is found with a cheap
+    estimate of every edge's squared length across it, ``|dv|^2 - (dv . a)^2``, which is within
+    a few rounding errors of ``|dv|^2`` of the projected length's square: only the edges whose
+    estimate is within a generous margin of the largest are projected. So the winner is always
+    among them and the result is the value :func:`_longest_across` gives, bit for bit (an
+    edge's two directions project to the same length); on a fine ruled cylinder, whose edges
+    along the axis are all of one length, that is a few edges instead of all of them."""
 
-    TOP = 256
+    #: the margin, in units of eps * the largest |dv|^2 of the patch (the estimate and the
+    #: projection each err by under ten of them)
+    MARGIN_EPS = 64.0
 
     def __init__(self, vertices: np.ndarray, topology):
         self._v, self._topo = vertices, topology
@@ -465,8 +469,8 @@ class _Edges:
         if len(ids) == 0:
             return 0.0
         l2 = self._len2[ids]
-        k = min(len(ids), self.TOP)
-        top = ids[np.argpartition(l2, len(l2) - k)[len(l2) - k:]]
-        b = float(_perp_norms(self._dv[top], a).max())
-        cand = ids[l2 >= b * b * (1.0 - 1e-9)]
-        return max(b, float(_perp_norms(self._dv[cand], a).max())) if len(cand) else b
+        along = (self._dv @ a)[ids]
+        est = l2 - along * along
+        margin = self.MARGIN_EPS * float(np.finfo(np.float64).eps) * float(l2.max())
+        cand = ids[est >= float(est.max()) - margin]
+        return float(_perp_norms(self._dv[cand], a).max())
