@@ -41,6 +41,7 @@ if _is_the_program():
     # imports and raised inside main(), never as a traceback out of an import
     interrupts.install(hold=True)
 
+import copy  # noqa: E402
 import traceback  # noqa: E402
 
 import typer  # noqa: E402
@@ -74,6 +75,25 @@ from arie_cli.cli import schema as _schema  # noqa: E402,F401
 from arie_cli.cli import simulate as _simulate  # noqa: E402,F401
 from arie_cli.cli import report as _report  # noqa: E402,F401
 from arie_cli.cli import sweep as _sweep  # noqa: E402,F401
+
+
+def _app_for(args: list[str]) -> typer.Typer:
+    """The app that runs ``args``. typer builds the click command of every registered command
+    on each run (their signatures and parameters, ~10 ms); when the first argument names a
+    command, a copy of ``app`` registering that command alone is run instead. A command's
+    parsing, help and usage messages are its own, so they do not change; anything else (no
+    command, an option first, an unknown name) runs the whole ``app``."""
+    from typer.main import get_command_name
+
+    first = args[0] if args else ""
+    chosen = [c for c in app.registered_commands
+              if not first.startswith("-") and
+              (c.name or get_command_name(c.callback.__name__)) == first]
+    if len(chosen) != 1:
+        return app
+    one = copy.copy(app)
+    one.registered_commands = chosen
+    return one
 
 
 def _exception_classes() -> tuple[tuple[type, ...], tuple[type, ...], tuple[type, ...]]:
@@ -162,7 +182,7 @@ def _run(args: list[str], debug: bool) -> int:
     try:
         interrupts.release()            # a signal that arrived while the modules loaded
         _guard_source_date_epoch(args)
-        rv = app(args=args, prog_name="arie", standalone_mode=False)
+        rv = _app_for(args)(args=args, prog_name="arie", standalone_mode=False)
         interrupts.check()              # a Ctrl-C that some library swallowed
         if sys.stdout is not None:
             sys.stdout.flush()          # inside: a full disk is reported like any error
