@@ -20,6 +20,13 @@ def topology_of(body) -> Topology:
     return body.topology()
 
 
+# A face crossed by the plane has one or two corners above it (bit k: corner k above, codes 1
+# to 6). Its boundary, corner k to corner k + 1 along edge k, goes up through the plane on one
+# edge and down on one: the edge from a corner below to one above (_UP) and back (_DOWN).
+_UP = np.array([0, 2, 0, 2, 1, 1, 0, 0], dtype=np.int64)
+_DOWN = np.array([0, 0, 1, 1, 2, 0, 2, 0], dtype=np.int64)
+
+
 class Slicer:
     """Sections of one mesh in a local frame.
 
@@ -72,15 +79,21 @@ class Slicer:
         if len(idx) == 0:
             return []
         a, b = self.edges[idx, 0], self.edges[idx, 1]
-        t = (d[a] / (d[a] - d[b]))[:, None]
-        pts = self.v[a, :2] + t * (self.v[b, :2] - self.v[a, :2])
+        da = d[a]
+        t = da / (da - d[b])
+        # the crossing point a + t (b - a), one coordinate at a time (as fast again as the
+        # (k, 2) gathers of vertex rows; the same arithmetic, so the same bits)
+        pts = np.empty((len(idx), 2))
+        for k in (0, 1):
+            c = self.v[:, k]
+            ca = c[a]
+            pts[:, k] = ca + t * (c[b] - ca)
         pid = np.full(len(self.edges), -1, dtype=np.int64)
         pid[idx] = np.arange(len(idx))
         mixed = self.topo.faces_on(idx)
-        fsm = s[self.f[mixed]]
-        nxt_corner = np.roll(fsm, -1, axis=1)
-        up = np.argmax(~fsm & nxt_corner, axis=1)
-        down = np.argmax(fsm & ~nxt_corner, axis=1)
+        fsm = s[self.f[mixed]].view(np.uint8)
+        corners = fsm[:, 0] | (fsm[:, 1] << 1) | (fsm[:, 2] << 2)    # which corners are above
+        up, down = _UP[corners], _DOWN[corners]
         fe = self.face_edges[mixed]
         rows = np.arange(len(fe))
         src = pid[fe[rows, up]]
