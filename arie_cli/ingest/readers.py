@@ -287,7 +287,9 @@ def _merge(verts: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray
     bits = key.view(np.uint64).reshape(-1, 3)
     h = _mix(_mix(_mix(bits[:, 0]) ^ bits[:, 1]) ^ bits[:, 2])
     first, inverse = unique_first_inverse(h)
-    if not np.array_equal(key[first][inverse], key):
+    # every row equals its key's first row, compared as bits (finite, no -0.0: the same test as
+    # comparing the floats), through one gather of whole rows
+    if not np.array_equal(bits.take(first[inverse], axis=0), bits):
         _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
         inverse = inverse.reshape(-1)
     f = inverse[faces]
