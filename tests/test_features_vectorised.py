@@ -301,3 +301,18 @@ def test_row_norms_are_numpys(k):
         x = rng.normal(size=(n, k)) * 10.0 ** rng.uniform(-6, 6, size=(n, 1))
         for a in (x, x[::3], np.asfortranarray(x)):
             assert np.array_equal(norms(a), np.linalg.norm(a, axis=1))
+
+
+def test_vertex_merge_sees_a_hash_collision(monkeypatch):
+    from arie_cli.ingest import readers
+
+    rng = np.random.default_rng(8)
+    corners = np.round(rng.normal(size=(40, 3)), 3)
+    faces = rng.permutation(np.repeat(np.arange(40), 3)).reshape(-1, 3)
+    verts = corners[faces].reshape(-1, 3)              # every corner listed per face, as in STL
+    tri = np.arange(len(verts)).reshape(-1, 3)
+    v, f = readers._merge(verts, tri)
+    assert len(v) == len(np.unique(verts, axis=0))
+    monkeypatch.setattr(readers, "_mix", lambda x: np.zeros_like(x))   # every row one key
+    v2, f2 = readers._merge(verts, tri)
+    assert len(v2) == len(v) and np.array_equal(v2[f2], v[f])
