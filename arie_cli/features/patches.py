@@ -452,9 +452,10 @@ class _Edges:
     edge's two directions project to the same length); on a fine ruled cylinder, whose edges
     along the axis are all of one length, that is a few edges instead of all of them."""
 
-    #: the margin, in units of eps * the largest |dv|^2 of the patch (the estimate and the
-    #: projection each err by under ten of them)
-    MARGIN_EPS = 64.0
+    #: the margin, in units of eps * the largest |dv|^2 of the patch: the estimate and the
+    #: projection's square each err by under 25 of them, so the margin is ample (and still a
+    #: hair, 2e-13 of a long edge's square)
+    MARGIN_EPS = 1024.0
 
     def __init__(self, vertices: np.ndarray, topology):
         self._v, self._topo = vertices, topology
