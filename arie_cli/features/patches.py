@@ -98,7 +98,7 @@ def build_surface(vertices: np.ndarray, faces: np.ndarray, topology, normals: np
     # pass 1: plane fits give the noise estimate
     planes = []
     for fidx, vidx in raw:
-        planes.append(_plane(vertices[vidx], normals[fidx], areas[fidx]))
+        planes.append(_plane(vertices[vidx], normals[fidx], areas[fidx]))   # (.., spread)
     devs = np.array([p[2] for p in planes])
     rms = np.array([p[3] for p in planes])
     nv = np.array([len(v) for _, v in raw], dtype=np.float64)
@@ -118,13 +118,14 @@ def build_surface(vertices: np.ndarray, faces: np.ndarray, topology, normals: np
     for (fidx, vidx), pl in zip(raw, planes):
         c = len(patches)
         area = float(areas[fidx].sum())
-        centre, normal, dev, prms = pl
+        centre, normal, dev, prms, spread = pl
         if dev <= fit_tol:
             patches.append(Patch(c, "plane", fidx, vidx, area, normal=normal, point=centre,
                                  max_dev=dev, rms=prms))
             labels[fidx] = c
             continue
-        p = _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol, edges)
+        p = _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol, edges,
+                    spread=spread)
         if p.kind == "free":
             # a cylinder joined tangentially to a free-form surface (a rounded nose, a
             # fillet): split off the faces that lie on one cylinder
@@ -239,22 +240,30 @@ def _boundaries(topology, labels: np.ndarray) -> list[tuple[int, int, np.ndarray
 
 
 def _plane(pts: np.ndarray, fn: np.ndarray, fa: np.ndarray):
-    """(centroid, unit normal out of the material, max distance, rms distance)."""
+    """(centroid, unit normal out of the material, max distance, rms distance, the faces'
+    :func:`_normal_spread` -- None for fewer than 3 points -- which a curved fit reuses)."""
     if len(pts) < 3:
-        return pts.mean(axis=0), fn[0], math.inf, math.inf
+        return pts.mean(axis=0), fn[0], math.inf, math.inf, None
     c, n = plane_fit(pts)
     n = np.asarray(n, dtype=np.float64)
-    wa = float(fa.sum())
-    mean = (fa[:, None] * fn).sum(axis=0) / wa
+    mean, spread = stats = _normal_spread(fn, fa)
     if float(mean @ n) < 0:
         n = -n
-    cen = fn - mean
-    spread = weighted_outer_sum(fa, cen) / wa
     nrm = float(np.linalg.norm(mean))
     if float(np.linalg.eigvalsh(spread)[-1]) < 1e-8 and nrm > 0.5:
         n = mean / nrm              # every face has this normal (a CAD export): keep it exact
     d = (pts - c) @ n
-    return np.asarray(c, dtype=np.float64), n, float(np.abs(d).max()), float(np.sqrt((d * d).mean()))
+    return (np.asarray(c, dtype=np.float64), n, float(np.abs(d).max()),
+            float(np.sqrt((d * d).mean())), stats)
+
+
+def _normal_spread(fn: np.ndarray, fa: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted mean (3,) of face normals ``fn`` (k, 3) with areas ``fa`` (k,), and the
+    weighted spread (3, 3) of the normals about it (the plane test and the normal axis of a
+    curved patch both read it: computed once a patch)."""
+    wa = float(fa.sum())
+    mean = (fa[:, None] * fn).sum(axis=0) / wa
+    return mean, weighted_outer_sum(fa, fn - mean) / wa
 
 
 def weighted_outer_sum(w: np.ndarray, x: np.ndarray, chunk: int = 1 << 16) -> np.ndarray:
@@ -299,13 +308,11 @@ def plane_fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return c, np.linalg.svd(m)[0][..., -1]
 
 
-def _normal_axis(fn: np.ndarray, fa: np.ndarray) -> tuple[np.ndarray, bool, float]:
+def _normal_axis(fn: np.ndarray, fa: np.ndarray, spread=None) -> tuple[np.ndarray, bool, float]:
     """Axis (unit) in which the area-weighted normals do not vary, whether they are exactly
-    coplanar (a ruled tessellation), and the mean normal component along it."""
-    wa = float(fa.sum())
-    mean = (fa[:, None] * fn).sum(axis=0) / wa
-    cen = fn - mean
-    cov = weighted_outer_sum(fa, cen) / wa
+    coplanar (a ruled tessellation), and the mean normal component along it. ``spread``: the
+    faces' :func:`_normal_spread` if already computed."""
+    mean, cov = _normal_spread(fn, fa) if spread is None else spread
     evals, evecs = np.linalg.eigh(cov)
     ax = evecs[:, 0]
     exact = bool(evals[0] < 1e-6 * evals[-1] + 1e-12 and evals[1] > 1e-4 * evals[-1])
@@ -354,11 +361,11 @@ def circle_fit(xy: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
-            edges=None) -> Patch:
+            edges=None, spread=None) -> Patch:
     fn, fa = normals[fidx], areas[fidx]
     if len(vidx) < 6:
         return Patch(c, "free", fidx, vidx, area)
-    ax0, exact, along = _normal_axis(fn, fa)
+    ax0, exact, along = _normal_axis(fn, fa, spread)
     pts_all = vertices[vidx]
     pts = vertices[_sample(vidx)]
     p0 = pts.mean(axis=0)
