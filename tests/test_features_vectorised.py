@@ -57,9 +57,70 @@ def test_topology_and_face_adjacency_as_before():
     assert np.array_equal(t.face_adjacency(), want)
 
 
+def test_faces_on_edges_are_the_faces_using_them():
+    m = trimesh.creation.icosphere(3)
+    f = np.asarray(m.faces)
+    t = Topology(f, len(m.vertices))
+    rng = np.random.default_rng(4)
+    for size in (0, 1, 7, len(t.edges) // 3, len(t.edges)):
+        ids = np.sort(rng.choice(len(t.edges), size=size, replace=False))
+        chosen = np.zeros(len(t.edges), dtype=bool)
+        chosen[ids] = True
+        want = np.flatnonzero(chosen[t.face_edges].any(axis=1))
+        assert np.array_equal(t.faces_on(ids), want)
+
+
+def _rings_visiting_every_face(sl, h):
+    """Slicer.rings as it was written first: every vertex of every face tested."""
+    from arie_cli.features.slicing import _cycles
+
+    d = sl.z - h
+    s = d > 0.0
+    e0, e1 = sl.edges[:, 0], sl.edges[:, 1]
+    idx = np.nonzero(s[e0] != s[e1])[0]
+    if len(idx) == 0:
+        return []
+    a, b = e0[idx], e1[idx]
+    t = (d[a] / (d[a] - d[b]))[:, None]
+    pts = sl.v[a, :2] + t * (sl.v[b, :2] - sl.v[a, :2])
+    pid = np.full(len(sl.edges), -1, dtype=np.int64)
+    pid[idx] = np.arange(len(idx))
+    fs = s[sl.f]
+    mixed = fs.any(axis=1) & ~fs.all(axis=1)
+    fsm = fs[mixed]
+    nxt_corner = np.roll(fsm, -1, axis=1)
+    up = np.argmax(~fsm & nxt_corner, axis=1)
+    down = np.argmax(fsm & ~nxt_corner, axis=1)
+    fe = sl.face_edges[mixed]
+    rows = np.arange(len(fe))
+    nxt = np.full(len(idx), -1, dtype=np.int64)
+    nxt[pid[fe[rows, up]]] = pid[fe[rows, down]]
+    if (nxt < 0).any():
+        return []
+    return [pts[c] for c in _cycles(nxt) if len(c) >= 3]
+
+
+@pytest.mark.parametrize("shape", ["sphere", "annulus"])
+def test_slice_rings_as_when_every_face_was_visited(shape):
+    from arie_cli.features.slicing import Slicer
+
+    if shape == "sphere":
+        m = trimesh.creation.icosphere(4)
+    else:
+        m = trimesh.creation.annulus(r_min=1.0, r_max=2.0, height=3.0, sections=64)
+    v = np.asarray(m.vertices, dtype=np.float64)
+    sl = Slicer(v, np.asarray(m.faces))
+    zs = np.unique(v[:, 2])
+    heights = np.concatenate([zs[::7], 0.5 * (zs[1:] + zs[:-1])[::5], [zs[0] - 1, zs[-1] + 1]])
+    for h in heights:
+        got, want = sl.rings(float(h)), _rings_visiting_every_face(sl, float(h))
+        assert len(got) == len(want)
+        assert all(np.array_equal(a, b) for a, b in zip(got, want))
+
+
 def test_weighted_outer_sum_is_the_face_by_face_sum():
     rng = np.random.default_rng(3)
-    for k in (0, 1, 5, 40000, 100001):
+    for k in (0, 1, 5, 40000, 65536, 65537, 100001, 131073):
         w, x = rng.random(k), rng.normal(size=(k, 3))
         ref = (w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)
         assert np.array_equal(patches.weighted_outer_sum(w, x), ref)
@@ -80,9 +141,24 @@ def test_patch_vertices_and_chords_as_per_patch(sections, n):
         fidx = np.nonzero(labels == c)[0]
         assert np.array_equal(faces_of[c], fidx)
         assert np.array_equal(got[c], np.unique(f[fidx]))
-        a = rng.normal(size=3)
-        a /= np.linalg.norm(a)
-        assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
+        for a in (rng.normal(size=3), np.array([0.0, 0.0, 1.0]), [1e-7, -2e-7, 1.0]):
+            a = np.asarray(a, dtype=np.float64) / np.linalg.norm(a)
+            assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
+
+
+@pytest.mark.parametrize("noise", [0.0, 1e-7, 1e-3])
+def test_chord_search_on_a_fine_cylinder_is_the_whole_pass(noise):
+    # thousands of equal edges along the axis: the estimate keeps the few that can win
+    m = trimesh.creation.cylinder(radius=6.5, height=12.0, sections=3000)
+    v = np.asarray(m.vertices, dtype=np.float64)
+    v = v + np.random.default_rng(2).normal(scale=noise, size=v.shape)
+    f = np.asarray(m.faces, dtype=np.int64)
+    edges = patches._Edges(v, Topology(f, len(v)))
+    side = np.flatnonzero(np.abs(np.asarray(m.face_normals)[:, 2]) < 0.5)
+    for a in ([0.0, 0.0, 1.0], [1e-6, 0.0, 1.0], [0.3, 0.1, 1.0]):
+        a = np.asarray(a) / np.linalg.norm(a)
+        for fidx in (side, side[::7], np.arange(len(f))):
+            assert edges.longest_across(fidx, a) == patches._longest_across(v, f[fidx], a)
 
 
 def test_plane_fit_is_trimesh_plane_fit():
@@ -214,3 +290,29 @@ def test_non_convex_clearance_prefilter_keeps_every_deciding_yaw(case):
         assert kept.all() and full.max() < 0
     else:
         assert full.max() > 0 and (~kept).sum() > len(yaws) // 2     # the prefilter did cut
+
+
+@pytest.mark.parametrize("k", [2, 3])
+def test_row_norms_are_numpys(k):
+    from arie_cli.rows import norms
+
+    rng = np.random.default_rng(11 + k)
+    for n in (0, 1, 7, 5000):
+        x = rng.normal(size=(n, k)) * 10.0 ** rng.uniform(-6, 6, size=(n, 1))
+        for a in (x, x[::3], np.asfortranarray(x)):
+            assert np.array_equal(norms(a), np.linalg.norm(a, axis=1))
+
+
+def test_vertex_merge_sees_a_hash_collision(monkeypatch):
+    from arie_cli.ingest import readers
+
+    rng = np.random.default_rng(8)
+    corners = np.round(rng.normal(size=(40, 3)), 3)
+    faces = rng.permutation(np.repeat(np.arange(40), 3)).reshape(-1, 3)
+    verts = corners[faces].reshape(-1, 3)              # every corner listed per face, as in STL
+    tri = np.arange(len(verts)).reshape(-1, 3)
+    v, f = readers._merge(verts, tri)
+    assert len(v) == len(np.unique(verts, axis=0))
+    monkeypatch.setattr(readers, "_mix", lambda x: np.zeros_like(x))   # every row one key
+    v2, f2 = readers._merge(verts, tri)
+    assert len(v2) == len(v) and np.array_equal(v2[f2], v[f])

@@ -41,6 +41,7 @@ if _is_the_program():
     # imports and raised inside main(), never as a traceback out of an import
     interrupts.install(hold=True)
 
+import copy  # noqa: E402
 import traceback  # noqa: E402
 
 import typer  # noqa: E402
@@ -76,13 +77,36 @@ from arie_cli.cli import report as _report  # noqa: E402,F401
 from arie_cli.cli import sweep as _sweep  # noqa: E402,F401
 
 
+def _app_for(args: list[str]) -> typer.Typer:
+    """The app that runs ``args``. typer builds the click command of every registered command
+    on each run (their signatures and parameters, ~10 ms); when the first argument names a
+    command, a copy of ``app`` registering that command alone is run instead. A command's
+    parsing, help and usage messages are its own, so they do not change; anything else (no
+    command, an option first, an unknown name) runs the whole ``app``."""
+    from typer.main import get_command_name
+
+    first = args[0] if args else ""
+    chosen = [c for c in app.registered_commands
+              if not first.startswith("-") and
+              (c.name or get_command_name(c.callback.__name__)) == first]
+    if len(chosen) != 1:
+        return app
+    one = copy.copy(app)
+    one.registered_commands = chosen
+    return one
+
+
 def _exception_classes() -> tuple[tuple[type, ...], tuple[type, ...], tuple[type, ...]]:
     """(click exceptions with ``show()``, exit signals, aborts) of typer's own click copy, of
-    typer itself and of the real click, whichever are importable."""
+    typer itself and of the real click, whichever are importable -- the real click's only if it
+    is loaded: an exception of click's comes from a loaded click, and :func:`_run` asks while
+    it matches one, so click (5 ms) is not imported to look for exceptions nothing raised."""
     shown: list[type] = []
     exits: list[type] = [typer.Exit]
     aborts: list[type] = [typer.Abort]
     for modname in ("typer._click.exceptions", "click.exceptions"):
+        if modname.startswith("click") and modname not in sys.modules:
+            continue
         try:
             mod = __import__(modname, fromlist=["ClickException"])
         except ImportError:
@@ -155,11 +179,10 @@ def _guard_source_date_epoch(args: list[str]) -> None:
 def _run(args: list[str], debug: bool) -> int:
     from arie_cli.outputs import StdoutClosed
 
-    shown, exits, aborts = _exception_classes()
     try:
         interrupts.release()            # a signal that arrived while the modules loaded
         _guard_source_date_epoch(args)
-        rv = app(args=args, prog_name="arie", standalone_mode=False)
+        rv = _app_for(args)(args=args, prog_name="arie", standalone_mode=False)
         interrupts.check()              # a Ctrl-C that some library swallowed
         if sys.stdout is not None:
             sys.stdout.flush()          # inside: a full disk is reported like any error
@@ -179,14 +202,15 @@ def _run(args: list[str], debug: bool) -> int:
             traceback.print_exc()
         _say(f"arie: error: {with_hint(e)}")
         return e.exit_code
-    except exits as e:
+    # the click classes are looked up while an exception is matched (see _exception_classes)
+    except _exception_classes()[1] as e:
         interrupts.hold()
         return int(getattr(e, "exit_code", 1) or 0)
-    except aborts:
+    except _exception_classes()[2]:
         interrupts.hold()
         _say("arie: aborted")
         return 130
-    except shown as e:
+    except _exception_classes()[0] as e:
         interrupts.hold()
         _show_usage_error(e)            # usage errors: "Usage: ..." and "Error: ...", exit 2
         return int(getattr(e, "exit_code", 1))

@@ -26,6 +26,7 @@ import numpy as np
 
 from arie_cli import tolerances as tol
 from arie_cli.features.lsq import levenberg_marquardt
+from arie_cli.rows import norms
 
 #: at most this many vertices of a patch enter a least-squares fit (an even stride over them)
 FIT_SAMPLE = 6000
@@ -97,7 +98,7 @@ def build_surface(vertices: np.ndarray, faces: np.ndarray, topology, normals: np
     # pass 1: plane fits give the noise estimate
     planes = []
     for fidx, vidx in raw:
-        planes.append(_plane(vertices[vidx], normals[fidx], areas[fidx]))
+        planes.append(_plane(vertices[vidx], normals[fidx], areas[fidx]))   # (.., spread)
     devs = np.array([p[2] for p in planes])
     rms = np.array([p[3] for p in planes])
     nv = np.array([len(v) for _, v in raw], dtype=np.float64)
@@ -117,13 +118,14 @@ def build_surface(vertices: np.ndarray, faces: np.ndarray, topology, normals: np
     for (fidx, vidx), pl in zip(raw, planes):
         c = len(patches)
         area = float(areas[fidx].sum())
-        centre, normal, dev, prms = pl
+        centre, normal, dev, prms, spread = pl
         if dev <= fit_tol:
             patches.append(Patch(c, "plane", fidx, vidx, area, normal=normal, point=centre,
                                  max_dev=dev, rms=prms))
             labels[fidx] = c
             continue
-        p = _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol, edges)
+        p = _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol, edges,
+                    spread=spread)
         if p.kind == "free":
             # a cylinder joined tangentially to a free-form surface (a rounded nose, a
             # fillet): split off the faces that lie on one cylinder
@@ -195,7 +197,7 @@ def _cylinder_part(fidx, vertices, faces, normals, areas, tols, max_sin):
             a = ax + x[0] * u + x[1] * v
             a = a / np.linalg.norm(a)
             d = q - (x[2] * u + x[3] * v)
-            return np.linalg.norm(d - (d @ a)[:, None] * a, axis=1) - x[4]
+            return norms(d - (d @ a)[:, None] * a) - x[4]
 
         x = levenberg_marquardt(res, np.array([0.0, 0.0, ctr[0], ctr[1], r]))
         a = ax + x[0] * u + x[1] * v
@@ -238,40 +240,60 @@ def _boundaries(topology, labels: np.ndarray) -> list[tuple[int, int, np.ndarray
 
 
 def _plane(pts: np.ndarray, fn: np.ndarray, fa: np.ndarray):
-    """(centroid, unit normal out of the material, max distance, rms distance)."""
+    """(centroid, unit normal out of the material, max distance, rms distance, the faces'
+    :func:`_normal_spread` -- None for fewer than 3 points -- which a curved fit reuses)."""
     if len(pts) < 3:
-        return pts.mean(axis=0), fn[0], math.inf, math.inf
+        return pts.mean(axis=0), fn[0], math.inf, math.inf, None
     c, n = plane_fit(pts)
     n = np.asarray(n, dtype=np.float64)
-    wa = float(fa.sum())
-    mean = (fa[:, None] * fn).sum(axis=0) / wa
+    mean, spread = stats = _normal_spread(fn, fa)
     if float(mean @ n) < 0:
         n = -n
-    cen = fn - mean
-    spread = weighted_outer_sum(fa, cen) / wa
     nrm = float(np.linalg.norm(mean))
     if float(np.linalg.eigvalsh(spread)[-1]) < 1e-8 and nrm > 0.5:
         n = mean / nrm              # every face has this normal (a CAD export): keep it exact
     d = (pts - c) @ n
-    return np.asarray(c, dtype=np.float64), n, float(np.abs(d).max()), float(np.sqrt((d * d).mean()))
+    return (np.asarray(c, dtype=np.float64), n, float(np.abs(d).max()),
+            float(np.sqrt((d * d).mean())), stats)
 
 
-def weighted_outer_sum(w: np.ndarray, x: np.ndarray, chunk: int = 1 << 15) -> np.ndarray:
+def _normal_spread(fn: np.ndarray, fa: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted mean (3,) of face normals ``fn`` (k, 3) with areas ``fa`` (k,), and the
+    weighted spread (3, 3) of the normals about it (the plane test and the normal axis of a
+    curved patch both read it: computed once a patch)."""
+    wa = float(fa.sum())
+    mean = (fa[:, None] * fn).sum(axis=0) / wa
+    return mean, weighted_outer_sum(fa, fn - mean) / wa
+
+
+def weighted_outer_sum(w: np.ndarray, x: np.ndarray, chunk: int = 1 << 16) -> np.ndarray:
     """sum_i w_i x_i x_i^T (3, 3) of weights (k,) and vectors (k, 3), bit for bit
-    ``(w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)`` (numpy adds the rows
-    of such an axis-0 sum one after the other; the chunks carry the running sum on), without
-    its (k, 3, 3) temporaries: five times faster on a large patch. The exact sums matter: the
-    axis of an exactly ruled patch is an eigenvector of this matrix, and a matrix product
-    would change its last bits (the golden programs carry them)."""
-    acc = None
-    for lo in range(0, len(w), chunk):
-        blk = w[lo:lo + chunk, None, None] * x[lo:lo + chunk, :, None] * x[lo:lo + chunk, None, :]
-        if acc is not None:
-            blk = np.concatenate([acc[None], blk])
-        acc = blk.sum(axis=0)
-    if acc is None:
+    ``(w[:, None, None] * x[:, :, None] * x[:, None, :]).sum(axis=0)``: every entry is the
+    product (w_i x_ia) x_ib summed over i in order, one after the other (numpy's axis-0 sum of
+    such an array adds its rows so). The exact sums matter: the axis of an exactly ruled patch
+    is an eigenvector of this matrix, and a matrix product would change its last bits (the
+    golden programs carry them). The nine products are laid out as rows (9, k) and summed with
+    ``np.add.accumulate`` along them -- a running sum, sequential by definition -- in chunks
+    that carry the sum on (no (k, 3, 3) temporaries): twice as fast as the axis-0 sum."""
+    k = len(w)
+    if k == 0:
         return np.zeros((3, 3))
-    return acc
+    xt = np.asarray(x, dtype=np.float64).T
+    acc = None
+    buf = np.empty((9, min(k, chunk)))
+    wa = np.empty(min(k, chunk))
+    for lo in range(0, k, chunk):
+        hi = min(k, lo + chunk)
+        p = buf[:, :hi - lo]
+        for a in range(3):
+            np.multiply(w[lo:hi], xt[a, lo:hi], out=wa[:hi - lo])
+            for b in range(3):
+                np.multiply(wa[:hi - lo], xt[b, lo:hi], out=p[3 * a + b])
+        if acc is not None:
+            p[:, 0] += acc                      # the running sum goes on from the last chunk
+        np.add.accumulate(p, axis=1, out=p)
+        acc = p[:, -1].copy()
+    return acc.reshape(3, 3)
 
 
 def plane_fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -286,13 +308,11 @@ def plane_fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return c, np.linalg.svd(m)[0][..., -1]
 
 
-def _normal_axis(fn: np.ndarray, fa: np.ndarray) -> tuple[np.ndarray, bool, float]:
+def _normal_axis(fn: np.ndarray, fa: np.ndarray, spread=None) -> tuple[np.ndarray, bool, float]:
     """Axis (unit) in which the area-weighted normals do not vary, whether they are exactly
-    coplanar (a ruled tessellation), and the mean normal component along it."""
-    wa = float(fa.sum())
-    mean = (fa[:, None] * fn).sum(axis=0) / wa
-    cen = fn - mean
-    cov = weighted_outer_sum(fa, cen) / wa
+    coplanar (a ruled tessellation), and the mean normal component along it. ``spread``: the
+    faces' :func:`_normal_spread` if already computed."""
+    mean, cov = _normal_spread(fn, fa) if spread is None else spread
     evals, evecs = np.linalg.eigh(cov)
     ax = evecs[:, 0]
     exact = bool(evals[0] < 1e-6 * evals[-1] + 1e-12 and evals[1] > 1e-4 * evals[-1])
@@ -341,11 +361,11 @@ def circle_fit(xy: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
-            edges=None) -> Patch:
+            edges=None, spread=None) -> Patch:
     fn, fa = normals[fidx], areas[fidx]
     if len(vidx) < 6:
         return Patch(c, "free", fidx, vidx, area)
-    ax0, exact, along = _normal_axis(fn, fa)
+    ax0, exact, along = _normal_axis(fn, fa, spread)
     pts_all = vertices[vidx]
     pts = vertices[_sample(vidx)]
     p0 = pts.mean(axis=0)
@@ -371,7 +391,7 @@ def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
         a, o = unpack(x)
         d = pp - o
         ta = d @ a
-        dist = np.linalg.norm(d - ta[:, None] * a, axis=1)
+        dist = norms(d - ta[:, None] * a)
         if cone:
             return (dist - (x[4] + x[5] * ta)) / math.sqrt(1.0 + x[5] * x[5])
         return dist - x[4]
@@ -387,7 +407,7 @@ def _curved(c, fidx, vidx, area, vertices, faces, normals, areas, fit_tol,
     if full is None:
         d = pts_all - o
         ta = d @ a
-        full = np.linalg.norm(d - ta[:, None] * a, axis=1) - x[4]
+        full = norms(d - ta[:, None] * a) - x[4]
     dev = float(np.abs(full).max())
     rms = float(np.sqrt((full * full).mean()))
     if dev > fit_tol:
@@ -420,24 +440,29 @@ def _longest_across(vertices: np.ndarray, faces: np.ndarray, a: np.ndarray) -> f
         e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
         dv = vertices[e[:, 1]] - vertices[e[:, 0]]
         perp = dv - (dv @ a)[:, None] * a
-        best = max(best, float(np.linalg.norm(perp, axis=1).max()))
+        best = max(best, float(norms(perp).max()))
     return best
 
 
 def _perp_norms(dv: np.ndarray, a: np.ndarray) -> np.ndarray:
     perp = dv - (dv @ a)[:, None] * a
-    return np.linalg.norm(perp, axis=1)
+    return norms(perp)
 
 
 class _Edges:
     """The unique edges of a body as vectors (computed on first use) for the chord lengths of
-    its cylinder patches: a patch's longest edge across its axis is found among the edges at
-    least as long as the longest across the axis of its 256 longest edges (an edge is never
-    longer across the axis than it is), so only those few are projected. The result is the
-    value :func:`_longest_across` gives, bit for bit (an edge's two directions project to the
-    same length)."""
+    its cylinder patches. A patch's longest edge across its axis ``a`` is found with a cheap
+    estimate of every edge's squared length across it, ``|dv|^2 - (dv . a)^2``, which is within
+    a few rounding errors of ``|dv|^2`` of the projected length's square: only the edges whose
+    estimate is within a generous margin of the largest are projected. So the winner is always
+    among them and the result is the value :func:`_longest_across` gives, bit for bit (an
+    edge's two directions project to the same length); on a fine ruled cylinder, whose edges
+    along the axis are all of one length, that is a few edges instead of all of them."""
 
-    TOP = 256
+    #: the margin, in units of eps * the largest |dv|^2 of the patch: the estimate and the
+    #: projection's square each err by under 25 of them, so the margin is ample (and still a
+    #: hair, 2e-13 of a long edge's square)
+    MARGIN_EPS = 1024.0
 
     def __init__(self, vertices: np.ndarray, topology):
         self._v, self._topo = vertices, topology
@@ -452,8 +477,8 @@ class _Edges:
         if len(ids) == 0:
             return 0.0
         l2 = self._len2[ids]
-        k = min(len(ids), self.TOP)
-        top = ids[np.argpartition(l2, len(l2) - k)[len(l2) - k:]]
-        b = float(_perp_norms(self._dv[top], a).max())
-        cand = ids[l2 >= b * b * (1.0 - 1e-9)]
-        return max(b, float(_perp_norms(self._dv[cand], a).max())) if len(cand) else b
+        along = (self._dv @ a)[ids]
+        est = l2 - along * along
+        margin = self.MARGIN_EPS * float(np.finfo(np.float64).eps) * float(l2.max())
+        cand = ids[est >= float(est.max()) - margin]
+        return float(_perp_norms(self._dv[cand], a).max())

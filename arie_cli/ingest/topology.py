@@ -84,23 +84,27 @@ def vertex_components(edges: np.ndarray, n: int) -> tuple[int, np.ndarray]:
     Vectorised union-find: every edge whose ends have different roots hooks the larger root
     under the smaller (``minimum.at``), then pointers jump to their roots, until every edge
     joins one root. A vertex's parent never exceeds it, so the roots are the components'
-    smallest vertices. (This keeps scipy.sparse -- 0.3 s to import -- off the STEP path.)
+    smallest vertices. An edge is carried from round to round by its ends' roots (not its ends),
+    so only the edges still joining two trees are gathered. (This keeps scipy.sparse -- 0.2-0.3 s
+    to import -- off the recognition path.)
     """
     parent = np.arange(n, dtype=np.int64)
     e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    u, v = e[:, 0], e[:, 1]
-    while len(u):
-        pu, pv = parent[u], parent[v]
+    pu, pv = e[:, 0], e[:, 1]           # the roots of every edge's ends (each vertex its own)
+    while len(pu):
         differ = pu != pv
         if not differ.any():
             break
-        u, v, pu, pv = u[differ], v[differ], pu[differ], pv[differ]   # joined edges stay joined
-        np.minimum.at(parent, np.maximum(pu, pv), np.minimum(pu, pv))
+        pu, pv = pu[differ], pv[differ]   # joined edges stay joined
+        hi, lo = np.maximum(pu, pv), np.minimum(pu, pv)
+        np.minimum.at(parent, hi, lo)
         while True:
             jumped = parent[parent]
             if np.array_equal(jumped, parent):
                 break
             parent = jumped
+        # every vertex points at its root: an edge's ends now have the roots its old roots have
+        pu, pv = parent[hi], parent[lo]
     roots = parent == np.arange(n)
     rank = np.cumsum(roots) - 1
     return int(roots.sum()), rank[parent]
@@ -147,6 +151,17 @@ class Topology:
     def winding_consistent(self) -> bool:
         """Every shared edge is used once in each direction."""
         return bool(np.all(self.edge_winding[self.edge_faces == 2] == 0))
+
+    def faces_on(self, edge_ids: np.ndarray) -> np.ndarray:
+        """Ids (ascending, unique) of the faces that have any of the edges ``edge_ids``."""
+        edge_ids = np.asarray(edge_ids, dtype=np.int64)
+        count = self.edge_faces[edge_ids]
+        # the faces of edge e are the sorted half-edges _starts[e] .. _starts[e] + count - 1
+        first = np.repeat(self._starts[edge_ids] - (np.cumsum(count) - count), count)
+        faces = self._order[first + np.arange(len(first))] % self._m
+        on = np.zeros(self._m, dtype=bool)
+        on[faces] = True
+        return np.flatnonzero(on)
 
     def face_adjacency(self) -> np.ndarray:
         """(k, 2) pairs of faces sharing an edge (edges with exactly two faces), in edge order,
