@@ -352,7 +352,8 @@ class YawProbe:
     turns the peg about its axis, make the command follow (FOLLOW UP) and read the turn the
     robot made about the tool's Z, end the soft float and move back to ``above[i]``.
     ``expected[i]`` is the stable point the analysis puts the push at; probe ``i``'s poses are
-    turned by ``bias_deg[i]`` about the peg axis from the program's yaw, so that the yaw error
+    turned by ``bias_deg[i]`` about the peg axis from its own reference yaw (the program's yaw for
+    the +theta probe, its mirror image, minus that yaw, for the -theta one), so that the yaw error
     starts on the side of the corner's V steep enough to turn the peg (a corner that meets the
     mouth's corner askew, the triangle's, turns it one way only); the turn found is
     ``bias_deg[i]`` plus the turn read. The probes are mirror

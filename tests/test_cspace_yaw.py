@@ -379,3 +379,21 @@ def test_a_convex_pair_moves_to_the_other_axis_for_the_yaw():
     assert len(keys) == len(set(keys))
     plan = plan_insertion(pair)
     assert plan.tilt_axis == "x" and len(plan.yaw_probes) == 2
+
+
+def test_the_mirrored_probe_is_held_at_the_mirror_image_of_the_yaw():
+    """probe_plan: the main probe at the V's minimum plus its start turn, the mirrored one at minus
+    that (the mirror through the tilt plane maps a yaw to its negative; the outlines are their own
+    mirror images at yaw 0)."""
+    from arie_cli.cspace.yaw import probe_plan
+
+    pair = polygon_pair(3, 9.0 / math.sqrt(3.0), 9.09 / math.sqrt(3.0), depth=15.0)
+    (mirrored, main), _ = probe_plan(pair, (1.0, 0.5, 0.3), 19.2, "x", (0.9, 0.4), bias_deg=2.0, yaw_deg=-1.0)
+    assert (main.tilt_deg, main.bias_deg, main.yaw_deg) == (19.2, 2.0, 1.0)
+    assert (mirrored.tilt_deg, mirrored.bias_deg, mirrored.yaw_deg) == (-19.2, -2.0, -1.0)
+    assert mirrored.stable_mm == (1.0, -0.5, 0.3) and mirrored.approach_xy_mm == (0.9, -0.4)
+    plan = plan_insertion(polygon_pair(3, 9.0 / math.sqrt(3.0), 9.09 / math.sqrt(3.0), depth=15.0, chamfer=(0.3, 0.3)))
+    m, p = plan.yaw_probes
+    assert abs(plan.yaw_deg) > 0.5
+    assert p.yaw_deg == pytest.approx(plan.yaw_deg + p.bias_deg, abs=1e-12)
+    assert m.yaw_deg == pytest.approx(-(plan.yaw_deg + p.bias_deg), abs=1e-12)

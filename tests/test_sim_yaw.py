@@ -146,3 +146,20 @@ def test_the_mirrored_probes_read_opposite_turns_under_a_cross_tilt(small_triang
     ex.run()
     a, b = ex.probe_turns_deg
     assert abs(a + b) < 0.25, (a, b)                             # opposite, to a quarter of a degree
+
+
+def test_a_chamfered_triangle_probes_read_no_turn_without_a_yaw_error():
+    """A 0.3 mm mouth chamfer puts a triangle's V minimum a degree off its aligned yaw (session 7).
+    The mirrored probe must be held at the mirror image of the main probe's yaw (cspace.yaw.
+    probe_plan), not at the same yaw: held there it started 2 deg off its mirror image and, with no
+    yaw error at all, the mean of the two turns read the V's offset (+1.00 deg on an unseen pair)."""
+    import math as _m
+
+    pair = polygon_pair(3, 9.0 / _m.sqrt(3.0), 9.09 / _m.sqrt(3.0), depth=15.0, chamfer=(0.3, 0.3))
+    strat = ir.Strategy.from_json(strategy_for(pair).to_json())
+    probe = strat.steps_of(ir.YawProbe)[0]
+    yaw = strat.steps_of(ir.Approach)[0].target.r_deg
+    assert abs(yaw) > 0.5                                          # the V's minimum is off 0
+    r, turns, kept = _trial(strat, InitialError())
+    assert len(turns) == 2 and kept == pytest.approx(0.0, abs=0.15), turns
+    assert r.verdict == "inserted", r.message

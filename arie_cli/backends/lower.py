@@ -150,8 +150,8 @@ class JointRef:
 @dataclass(frozen=True)
 class ReadTurn:
     """After FOLLOW UP: the turn about the tool's Z the robot made since :class:`JointRef`
-    (deg) into R[``reg``], plus ``bias_deg`` (the probe's commanded turn from the program's
-    yaw). TP: the change of J6 (PR[``pr``] = JPOS against PR[``ref``]) times ``j6_sign``: J6
+    (deg) into R[``reg``], plus ``bias_deg`` (the probe's commanded turn from its reference yaw,
+    ir.YawProbe). TP: the change of J6 (PR[``pr``] = JPOS against PR[``ref``]) times ``j6_sign``: J6
     turns about the flange's Z, which the tool's Z is parallel (+1) or opposite (-1) to. URScript
     reads it from the TCP pose against the commanded ``point``."""
 

@@ -137,7 +137,7 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
         probe_why = f"no yaw probe: {yaw_entry.reason}; the yaw error is not removed"
     elif polygon and result.yaw_curve is not None:
         # the pair must be its own mirror image through the tilt plane first, then the V must turn
-        probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim)
+        probes, probe_why = probe_plan(pair, first.stable_point_mm, float(first.tilt_deg), axis, aim, yaw_deg=yaw)
         if probes:
             sec = pair.peg.layers[first.stage].section
             bias, bias_why = probe_bias_deg(result.yaw_curve.yaw_deg, result.yaw_curve.z_mm, result.uncertainty_deg,
@@ -154,7 +154,7 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
                                              f"not an ARIE ({start.reason}); the yaw error is not removed")
                 else:
                     probes, probe_why = probe_plan(pair, start.stable_point_mm, float(first.tilt_deg), axis,
-                                                   approach_xy(start, result.uncertainty_mm), bias)
+                                                   approach_xy(start, result.uncertainty_mm), bias, yaw_deg=yaw)
                     probe_why += "; " + bias_why
     reading, hold = "mean", 0.0
     if probes:

@@ -40,6 +40,7 @@ class Probe:
     approach_xy_mm: tuple[float, float]
     stable_mm: tuple[float, float, float]
     bias_deg: float = 0.0
+    yaw_deg: float = 0.0       # the probe's own yaw about the peg axis (its start turn included)
 
 
 def _mirror(p, axis: str):
@@ -315,10 +316,17 @@ def probes_possible(pair: PairFeatures, axis: str) -> bool:
 
 
 def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
-               approach_xy_mm, bias_deg: float = 0.0) -> tuple[tuple[Probe, ...], str]:
+               approach_xy_mm, bias_deg: float = 0.0, yaw_deg: float = 0.0) -> tuple[tuple[Probe, ...], str]:
     """The two mirrored probes of a polygon peg in a polygon bore, from the first stage's stable
     point at ``tilt_deg`` about ``axis`` and its aim point; ``((), reason)`` when the pair has no
-    mirror image through the tilt plane (then the mean would not cancel the cross-tilt term)."""
+    mirror image through the tilt plane (then the mean would not cancel the cross-tilt term).
+
+    The main probe is held at ``yaw_deg`` (the V's minimum) turned by ``bias_deg``; the mirrored
+    one at the mirror image of that yaw, -(yaw_deg + bias_deg): the outlines are their own mirror
+    images at yaw 0 (:func:`probes_possible` tests them as they are), and the mirror through the
+    tilt plane maps a yaw to its negative. (Held at +yaw_deg - bias_deg instead, as before, the
+    mirrored probe started 2 yaw_deg off its mirror image and the mean read yaw_deg too much: a
+    chamfered triangle whose V's minimum is at -1.00 deg read +1.00 deg with no yaw error.)"""
     peg, bore = pair.peg.layers[0].section, (pair.hole.layers[0].section if pair.hole.layers else pair.hole.section)
     if peg.kind == "round" or bore.kind == "round":
         return (), "no yaw probe: a round peg or bore has no corner to find the yaw on"
@@ -332,8 +340,9 @@ def probe_plan(pair: PairFeatures, stable_mm, tilt_deg: float, axis: str,
                     "term; the yaw error is not removed")
     s = tuple(float(v) for v in stable_mm)
     a = tuple(float(v) for v in approach_xy_mm)
-    main = Probe(float(tilt_deg), (a[0], a[1]), s, float(bias_deg))
-    mirrored = Probe(-float(tilt_deg), _mirror(a, axis), _mirror(s, axis), -float(bias_deg) + 0.0)
+    turn = float(yaw_deg) + float(bias_deg)
+    main = Probe(float(tilt_deg), (a[0], a[1]), s, float(bias_deg), turn)
+    mirrored = Probe(-float(tilt_deg), _mirror(a, axis), _mirror(s, axis), -float(bias_deg) + 0.0, -turn + 0.0)
     what = ("the corner pushed into the mouth's corner" if convex else
             f"the part that enters first pushed into the mouth (non-convex: {_symmetry_words(peg, bore, axis)})")
     reason = (f"yaw probe: {what} at +-{abs(tilt_deg):.2f} deg about {axis} "

@@ -62,9 +62,10 @@ def synthesize(pair: PairFeatures, plan: InsertionPlan, cell: ir.Cell | None = N
         # the yaw error in the grip, measured on the mouth's corners (cspace.yaw); the last probe
         # ends at eps above this stage's own push
         safe_v = min(cell.safe_speed_mm_s, tol.MAX_CONTACT_SPEED_MM_S)
+        # each probe at its own yaw (cspace.yaw.probe_plan: the mirrored one at the mirror image)
         over = tuple(ir.Pose.from_tilt(pr.approach_xy_mm[0], pr.approach_xy_mm[1], eps_z, axis, pr.tilt_deg,
-                                       yaw + pr.bias_deg) for pr in plan.yaw_probes)
-        exp = tuple(ir.Pose.from_tilt(*pr.stable_mm, axis, pr.tilt_deg, yaw + pr.bias_deg) for pr in plan.yaw_probes)
+                                       pr.yaw_deg) for pr in plan.yaw_probes)
+        exp = tuple(ir.Pose.from_tilt(*pr.stable_mm, axis, pr.tilt_deg, pr.yaw_deg) for pr in plan.yaw_probes)
         steps.append(ir.YawProbe(over, tuple(_down(e, hold) for e in exp), exp,
                                  tuple(pr.bias_deg for pr in plan.yaw_probes), cell.softfloat_yaw_condition,
                                  push_v, safe_v, force, plan.yaw_probe_dwell_s, stage=1,
