@@ -397,3 +397,15 @@ def test_the_mirrored_probe_is_held_at_the_mirror_image_of_the_yaw():
     assert abs(plan.yaw_deg) > 0.5
     assert p.yaw_deg == pytest.approx(plan.yaw_deg + p.bias_deg, abs=1e-12)
     assert m.yaw_deg == pytest.approx(-(plan.yaw_deg + p.bias_deg), abs=1e-12)
+
+
+def test_a_chamfered_triangle_is_checked_at_its_full_depth():
+    """The depth the program checks is the one at the stage's own yaw, where the push and the
+    rotate-back are: a 0.3 mm mouth chamfer puts the triangle's V minimum a degree off 0, where
+    the peg does not fit the bore upright, and the depth taken there was the chamfer's (0.3 mm,
+    "seated") -- a program that called a peg 0.3 mm into the bore inserted."""
+    pair = polygon_pair(3, 9.0 / math.sqrt(3.0), 9.09 / math.sqrt(3.0), depth=15.0, chamfer=(0.3, 0.3),
+                        through=False)
+    plan = plan_insertion(pair)
+    assert abs(plan.yaw_deg) > 0.5 and plan.yaw_probes
+    assert plan.target_depth_mm == pytest.approx(15.0, abs=1e-9) and plan.seated

@@ -124,7 +124,10 @@ def plan_from_result(pair: PairFeatures, result: CSpaceResult, options: DesignOp
     polygon = pair.peg.layers[0].section.kind != "round"
     yaw_entry = result.yaw_entry()
     yaw = float(yaw_entry.yaw_deg) if (yaw_entry is not None and yaw_entry.exists) else float(result.yaw_deg)
-    depth, seated = target_depth(pair, axis, yaw)
+    # the depth at the stage's own yaw, where the push, the rotate-back and the upright fit are
+    # (not the V's minimum: a chamfered triangle's is a degree off, where the peg does not fit the
+    # bore upright, and the depth came out as the chamfer's, 0.2-0.4 mm "seated")
+    depth, seated = target_depth(pair, axis, float(first.yaw_deg))
     notes = [f"tilt: {result.tilt_reason}"]
     if polygon and yaw_entry is not None:
         notes.append(f"yaw: {yaw_entry.reason}")
