@@ -87,7 +87,8 @@ SIM_SOLVER_ITERATIONS = 50
 # mirror images read different turns (6.00 in 6.07 triangle, dp +1.3 deg: 1.381 / 0.003 deg at
 # 50, 1.401 / -0.656 at 100, 1.489 / -1.315 at 400; the test: tests/test_sim_yaw.py, the block
 # turned 17 deg). Seed 2017, 20 trials: unseen tri6r 16 -> 20, tri8b 18 -> 20, every other probe
-# pair within a trial of before. The whole trial at 400 costs 2.4x the CPU; the probes alone less.
+# pair within a trial of before. The whole trial at 400 costs 2.4x the CPU; the probes alone took a
+# library-triangle trial from 2.03-2.06 to 2.27-2.70 s CPU (two runs each).
 SIM_PROBE_SOLVER_ITERATIONS = 400
 SIM_COLLISION_MARGIN_MM = 0.001      # on every body; convex pieces are shrunk by it
 SIM_CONTACT_STIFFNESS = 1e8          # world units (kg/s^2); damping 2*sqrt(k*0.02)

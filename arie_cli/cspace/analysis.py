@@ -20,8 +20,9 @@ the peg fits the bore upright. Where none is an ARIE, ``plan`` names every regio
 largest position error one of them covers.
 
 The (theta_z, z) region of a polygon bore is taken at the first stage's orientation; where it is
-no ARIE and the mirrored yaw probes suit the pair, the same axis at the larger tilts is tried
-for both regions (:func:`_raise_for_yaw`) and the first tilt with both replaces the stage.
+no ARIE, the same axis at the larger tilts and -- a convex pair -- the other of X_h and Y_h are
+tried for both regions, each only about an axis the mirrored yaw probes suit
+(:func:`_raise_for_yaw`), and the first orientation with both replaces the stage.
 """
 
 from __future__ import annotations
@@ -196,13 +197,13 @@ class CSpaceResult:
         for s in sorted({e.stage for e in self.arie}):
             ok = [e for e in self.arie if e.stage == s and e.exists and e.subspace == ("x", "y", "z")]
             if ok:
-                out.append(next((e for e in ok if self._chosen(e)), ok[0]) if len(ok) > 1 else ok[0])
+                out.append(next((e for e in ok if self._chosen(e)), ok[0]))
         return out
 
     def yaw_entry(self) -> RegionEntry | None:
         """The (theta_z, z) entry at the chosen tilt (the first stage's; see stage_entries)."""
         got = [e for e in self.arie if e.subspace == ("theta_z", "z")]
-        return next((e for e in got if self._chosen(e)), got[0]) if len(got) > 1 else (got[0] if got else None)
+        return next((e for e in got if self._chosen(e)), got[0] if got else None)
 
     def to_json(self) -> dict:
         return {"tilt_deg": _r(self.tilt_deg), "min_tilt_deg": _r(self.min_tilt_deg),

@@ -331,22 +331,24 @@ class Executor:
         n_probe = self.settings.probe_solver_iterations
         if n_probe is not None:
             self.p.setPhysicsEngineParameter(numSolverIterations=n_probe, physicsClientId=self.scene.cid)
-        for above, target, expected, bias in zip(step.above, step.targets, step.expected, step.bias_deg):
-            self.teleport(above)
-            self.wrist.set_float(True, True)
-            self.wrist.set_twist_free(True)
-            travel = above.z_mm - target.z_mm
-            self._push(ir.Push(above, target, (0.0, 0.0, -1.0), step.force_cap_n, step.speed_mm_s, travel,
-                               "travel", expected, 0.0, stage=step.stage))
-            self._dwell(step.dwell_s)
-            turns.append(bias + self.wrist.twist_lag_deg())   # the robot's own reading after FOLLOW UP
-            self.wrist.set_twist_free(False)
-            self.wrist.set_float(False, False)
-            self.wrist.hold_z()
-            self.teleport(above)
-        if n_probe is not None:
-            self.p.setPhysicsEngineParameter(numSolverIterations=self.settings.solver_iterations,
-                                             physicsClientId=self.scene.cid)
+        try:
+            for above, target, expected, bias in zip(step.above, step.targets, step.expected, step.bias_deg):
+                self.teleport(above)
+                self.wrist.set_float(True, True)
+                self.wrist.set_twist_free(True)
+                travel = above.z_mm - target.z_mm
+                self._push(ir.Push(above, target, (0.0, 0.0, -1.0), step.force_cap_n, step.speed_mm_s, travel,
+                                   "travel", expected, 0.0, stage=step.stage))
+                self._dwell(step.dwell_s)
+                turns.append(bias + self.wrist.twist_lag_deg())   # the robot's own reading after FOLLOW UP
+                self.wrist.set_twist_free(False)
+                self.wrist.set_float(False, False)
+                self.wrist.hold_z()
+                self.teleport(above)
+        finally:
+            if n_probe is not None:
+                self.p.setPhysicsEngineParameter(numSolverIterations=self.settings.solver_iterations,
+                                                 physicsClientId=self.scene.cid)
         self.kept_twist_deg += max(turns, key=abs) if step.reading == "largest" else sum(turns) / len(turns)
         self.probe_turns_deg = tuple(turns)
 
